@@ -1,0 +1,30 @@
+# Conda users: `conda env create -f environment.yml && conda activate meshlap && pip install -e .`
+# The pip section holds the same pins as requirements.txt and requirements-dev.txt
+# (tests/test_environment.py keeps them equal).
+name: meshlap
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  - pip:
+      - numpy==2.4.6
+      - scipy==1.17.1
+      - trimesh==5.2.4
+      - matplotlib==3.11.2
+      - arcade-pyrender==0.1.45
+      - PyOpenGL==3.1.10
+      - pyglet==2.1.19
+      - pillow==13.0.0
+      - jupytext==1.19.7
+      - nbconvert==7.18.0
+      - papermill==2.7.0
+      - ipykernel==7.4.0
+      - typst==0.15.2
+      - sympy==1.14.0
+      - pytest==9.2.0
+      - hypothesis==6.173.2
+      - ruff==0.17.7
+      - libigl==2.6.3
+      - gpytoolbox==0.3.8
+      - pypdf==7.3.1
