@@ -11,7 +11,20 @@ STAMP      := $(VENV)/.installed
 MESHLAP_MESH_DIR ?= $(if $(wildcard ../shared/meshes/SOURCES.md),$(abspath ../shared/meshes))
 export MESHLAP_MESH_DIR
 
-.PHONY: help setup system-deps test lint clean
+# OUT is where generated files go; the quick pipeline (QUICK=1, small meshes) builds into its own
+# folder so it never mixes with the full report's figures.
+QUICK ?= 0
+OUT   ?= .
+FIGURES   := $(OUT)/figures
+NBBUILD   := $(OUT)/build/notebooks
+PDF       := $(if $(filter .,$(OUT)),report/report.pdf,$(OUT)/report.pdf)
+NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]_*.py))
+RESULTS   := $(patsubst notebooks/%.py,$(FIGURES)/%/results.json,$(NOTEBOOKS))
+LIBSRC    := $(wildcard lib/meshlap/*.py)
+REPORTSRC := $(wildcard report/*.typ report/*.bib)
+QUICKFLAG := $(if $(filter 1,$(QUICK)),--quick)
+
+.PHONY: help setup system-deps test unit quick-report report notebooks lint clean
 help:
 	@echo "make report       run every notebook headless, render figures, build report/report.pdf"
 	@echo "make test         unit tests + the quick pipeline end to end"
@@ -37,6 +50,21 @@ system-deps:
 	  echo "run as root: apt-get install -y $(SYSTEM_PACKAGES)"; \
 	fi
 
+report: $(PDF)
+
+notebooks: $(RESULTS)
+
+# One notebook -> figures/NN_name/ (swapped in only when every cell succeeded) and its HTML.
+$(FIGURES)/%/results.json: notebooks/%.py $(LIBSRC) $(STAMP)
+	$(PY) -m meshlap.pipeline run $< --figures $(FIGURES) --build $(NBBUILD) $(QUICKFLAG)
+
+$(PDF): $(REPORTSRC) $(RESULTS) $(STAMP)
+	$(PY) -m meshlap.pipeline report --figures $(FIGURES) --out $@
+
+quick-report:
+	$(MAKE) --no-print-directory QUICK=1 OUT=build/quick report
+
+# Unit tests, then the quick pipeline end to end and the checks on what it produced.
 test: $(STAMP)
 	$(PY) -m pytest -q
 
@@ -44,4 +72,4 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff check lib tests bench notebooks
 
 clean:
-	rm -rf build figures/[0-9]* report/report.pdf
+	rm -rf build figures/[0-9]* figures/.[0-9]* report/report.pdf

@@ -1,0 +1,201 @@
+"""Run the report's notebooks headless and build the PDF (what ``make report`` calls).
+
+``python -m meshlap.pipeline run notebooks/01_uniform.py --figures figures --build build``
+    converts the jupytext percent-format notebook to ``build/notebooks/01_uniform.ipynb``, executes it
+    with papermill (parameters ``out_dir`` and ``quick`` injected after its ``parameters`` cell),
+    and exports the executed notebook to self-contained HTML. The notebook writes into a fresh
+    temporary folder that replaces ``figures/01_uniform`` only when every cell succeeded, so a
+    failed run never leaves half-written outputs looking fresh. A failing cell ends the run with
+    exit status 1 and one line naming the notebook, the cell and the error.
+
+``python -m meshlap.pipeline report --figures figures --out report/report.pdf``
+    compiles ``report/report.typ`` with the Typst wheel (offline, bundled fonts), the figure folder
+    handed to the document as ``sys.inputs.figures``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+class PipelineError(RuntimeError):
+    """A step of the pipeline failed; the message is one line."""
+
+
+def _convert(src: Path, ipynb: Path):
+    import jupytext
+    import nbformat
+
+    nb = jupytext.read(src)
+    # papermill refuses a notebook without a kernelspec; the kernel is this interpreter's.
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    if not any("parameters" in c.metadata.get("tags", []) for c in nb.cells):
+        raise PipelineError(f"{src}: no cell tagged 'parameters'")
+    ipynb.parent.mkdir(parents=True, exist_ok=True)
+    nbformat.write(nb, ipynb)
+
+
+def _failing_cell(executed: Path):
+    """(index, first source line, error line) of the first cell that raised, from the output."""
+    import nbformat
+
+    nb = nbformat.read(executed, as_version=4)
+    code_index = 0
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        code_index += 1
+        for out in cell.get("outputs", []):
+            if out.get("output_type") == "error":
+                first = next((ln for ln in cell.source.splitlines() if ln.strip()), "")
+                return code_index, first.strip(), f"{out.get('ename')}: {out.get('evalue')}"
+    return None
+
+
+def _export_html(executed: Path, html: Path):
+    from nbconvert import HTMLExporter
+
+    # The default templates pull MathJax and require.js from a CDN; offline readers would see raw
+    # TeX. Leaving MathJax out keeps the page readable without network (the PDF has the maths).
+    exporter = HTMLExporter(template_name="lab")
+    exporter.mathjax_url = ""
+    exporter.require_js_url = ""
+    exporter.embed_images = True
+    body, _ = exporter.from_filename(str(executed))
+    body = re.sub(r'<script[^>]+src="https?://[^"]*"[^>]*>\s*</script>', "", body)
+    tmp = html.with_suffix(".html.tmp")
+    tmp.write_text(body, encoding="utf-8")
+    os.replace(tmp, html)
+
+
+def run_notebook(src, figures, build, quick=False, parameters=None):
+    """Execute one notebook; on success its outputs are in ``figures/<stem>/``.
+
+    Parameters
+    ----------
+    src : path-like
+        ``notebooks/NN_name.py`` in jupytext percent format, with a cell tagged ``parameters``.
+    figures : path-like
+        Parent folder of the per-notebook output folders.
+    build : path-like
+        Where the converted, executed and HTML notebooks go (``build/notebooks/``).
+    quick : bool
+        Passed to the notebook: swap in small meshes so the whole pipeline runs in minutes.
+    parameters : dict, optional
+        Further papermill parameters.
+
+    Raises
+    ------
+    PipelineError
+        If a cell raised (the message names the notebook, the cell and the error) or the notebook
+        wrote no ``results.json``.
+    """
+    import papermill
+
+    src = Path(src).resolve()
+    stem = src.stem
+    figures = Path(figures).resolve()
+    build = Path(build).resolve()
+    final = figures / stem
+    ipynb = build / f"{stem}.ipynb"
+    executed = build / f"{stem}.out.ipynb"
+    html = build / f"{stem}.html"
+    _convert(src, ipynb)
+
+    figures.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix=f".{stem}.", dir=figures))
+    params = {"out_dir": str(work), "quick": bool(quick), **(parameters or {})}
+    try:
+        try:
+            papermill.execute_notebook(
+                str(ipynb), str(executed), parameters=params, cwd=str(src.parent),
+                kernel_name="python3", progress_bar=False, log_output=False,
+            )
+        except papermill.PapermillExecutionError as exc:
+            where = _failing_cell(executed) if executed.exists() else None
+            if where:
+                idx, first, err = where
+                msg = f"{src.name}: code cell {idx} ({first!r}) raised {err}"
+            else:
+                msg = f"{src.name}: cell {exc.exec_count} raised {exc.ename}: {exc.evalue}"
+            raise PipelineError(msg.splitlines()[0]) from None
+        # A wrong working directory can make papermill "succeed" while writing nothing.
+        if not (work / "results.json").is_file():
+            raise PipelineError(f"{src.name}: ran, but wrote no results.json into its out_dir")
+        old = None
+        if final.exists():
+            old = figures / f".{stem}.old"
+            shutil.rmtree(old, ignore_errors=True)
+            os.replace(final, old)
+        os.replace(work, final)
+        if old is not None:
+            shutil.rmtree(old, ignore_errors=True)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    _export_html(executed, html)
+    return final
+
+
+def build_report(figures, out, source=None):
+    """Compile the Typst report to ``out`` (atomically), reading results from ``figures``.
+
+    ``figures`` must lie under the repository root: Typst reads nothing outside its root.
+    """
+    import typst
+
+    source = Path(source or ROOT / "report" / "report.typ").resolve()
+    figures = Path(figures).resolve()
+    try:
+        rel = figures.relative_to(ROOT)
+    except ValueError:
+        raise PipelineError(f"{figures}: the figures folder must lie inside {ROOT}") from None
+    out = Path(out).resolve()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_suffix(".pdf.tmp")
+    try:
+        typst.compile(
+            str(source), output=str(tmp), root=str(ROOT), ignore_system_fonts=True,
+            sys_inputs={"figures": "/" + rel.as_posix()},
+        )
+    except Exception as exc:  # typst raises its own error type with a multi-line diagnostic
+        tmp.unlink(missing_ok=True)
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise PipelineError(f"{source.name}: typst: {first}") from None
+    os.replace(tmp, out)
+    return out
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="python -m meshlap.pipeline", description=__doc__.split("\n")[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+    r = sub.add_parser("run", help="execute one notebook headless")
+    r.add_argument("notebook")
+    r.add_argument("--figures", default=str(ROOT / "figures"))
+    r.add_argument("--build", default=str(ROOT / "build" / "notebooks"))
+    r.add_argument("--quick", action="store_true")
+    b = sub.add_parser("report", help="compile the PDF")
+    b.add_argument("--figures", default=str(ROOT / "figures"))
+    b.add_argument("--out", default=str(ROOT / "report" / "report.pdf"))
+    args = p.parse_args(argv)
+    try:
+        if args.cmd == "run":
+            out = run_notebook(args.notebook, args.figures, args.build, quick=args.quick)
+        else:
+            out = build_report(args.figures, args.out)
+    except PipelineError as exc:
+        print(f"meshlap.pipeline: {exc}", file=sys.stderr)
+        return 1
+    print(f"wrote {os.path.relpath(out)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

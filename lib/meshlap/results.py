@@ -1,0 +1,177 @@
+"""Results files: the numbers a notebook hands to the report, with their provenance.
+
+Every number in the report is read from a ``results.json`` that a notebook wrote through
+:func:`save`. The file records which meshes were used (name, source, sha256 of the file bytes or of
+the arrays for procedural meshes), the notebook's parameters, the library versions and the random
+seed, so a reader can tell exactly what produced a number. Nothing time-dependent goes in, so a
+rebuild from clean gives byte-identical files.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import platform
+import tempfile
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+_VERSIONED = ("numpy", "scipy", "trimesh", "matplotlib", "sympy", "arcade-pyrender", "meshlap")
+
+
+def versions():
+    """Versions of Python and of the libraries that shape the numbers, as ``{name: version}``."""
+    out = {"python": platform.python_version()}
+    for name in _VERSIONED:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = None
+    return out
+
+
+def array_sha256(V, F):
+    """sha256 of a mesh given as arrays (float64 V bytes, then int64 F bytes)."""
+    h = hashlib.sha256()
+    h.update(np.ascontiguousarray(V, dtype=np.float64).tobytes())
+    h.update(np.ascontiguousarray(F, dtype=np.int64).tobytes())
+    return h.hexdigest()
+
+
+def mesh_record(name, V, F, source=None, sha256=None):
+    """What a results file says about one input mesh."""
+    return {
+        "name": name,
+        "source": source,
+        "sha256": sha256 if sha256 is not None else array_sha256(V, F),
+        "vertices": int(len(V)),
+        "faces": int(len(F)),
+    }
+
+
+def _plain(obj):
+    """Convert numpy scalars/arrays (recursively) to JSON-ready Python values.
+
+    Non-finite floats become None: JSON has no NaN, and a NaN reaching the report is a bug that
+    should show as a missing value, not as the string "NaN".
+    """
+    if isinstance(obj, dict):
+        return {str(k): _plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return _plain(obj.tolist())
+    if isinstance(obj, (np.bool_, bool)):
+        return bool(obj)
+    if isinstance(obj, (np.integer, int)):
+        return int(obj)
+    if isinstance(obj, (np.floating, float)):
+        x = float(obj)
+        return x if math.isfinite(x) else None
+    if isinstance(obj, Path):
+        return str(obj)
+    return obj
+
+
+def write_json(path, data):
+    """Write ``data`` as JSON atomically: a temp file in the same folder, then ``os.replace``.
+
+    Keys are sorted and the layout fixed, so equal data gives equal bytes.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(_plain(data), indent=2, sort_keys=True, allow_nan=False) + "\n"
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def save(out_dir, results, *, meshes=(), parameters=None, seed=None):
+    """Write ``out_dir/results.json``: the section's numbers plus provenance.
+
+    Parameters
+    ----------
+    out_dir : path-like
+        The notebook's figure folder.
+    results : dict
+        The numbers the report reads.
+    meshes : iterable of dict
+        :func:`mesh_record` entries for every input mesh.
+    parameters : dict, optional
+        The notebook's parameters cell.
+    seed : int, optional
+        The random seed, when the section draws random numbers.
+
+    Returns
+    -------
+    pathlib.Path of the written file.
+    """
+    data = {
+        "results": results,
+        # What the report prints: the same tree, numbers as strings (format_number).
+        "display": display(_plain(results)),
+        "meshes": {m["name"]: m for m in meshes},
+        "parameters": parameters or {},
+        "versions": versions(),
+        "seed": seed,
+    }
+    return write_json(Path(out_dir) / "results.json", data)
+
+
+def load(path):
+    """Read a results file written by :func:`save`."""
+    with open(path, encoding="utf-8") as fh:
+        return json.load(fh)
+
+
+_SUPERSCRIPT = str.maketrans("-0123456789", "\u207b\u2070\u00b9\u00b2\u00b3\u2074\u2075\u2076\u2077\u2078\u2079")
+
+
+def format_number(x, sig=3):
+    """The report's number format: a string with ``sig`` significant digits.
+
+    Plain decimals for 1e-3 <= |x| < 1e5 (trailing zeros dropped, integral values without a
+    point), otherwise ``m×10ᵉ`` with Unicode superscripts. Integers are printed exactly.
+    The report prints these strings as they are, so the PDF shows exactly what the file holds.
+    """
+    if isinstance(x, (bool, np.bool_)):
+        return str(bool(x)).lower()
+    if isinstance(x, (int, np.integer)):
+        return str(int(x)) if x >= 0 else "\u2212" + str(-int(x))
+    x = float(x)
+    if not math.isfinite(x):
+        return "n/a"
+    if x == 0:
+        return "0"
+    if x < 0:  # a typographic minus, as the report sets it
+        return "\u2212" + format_number(-x, sig)
+    e = math.floor(math.log10(abs(x)))
+    if -3 <= e < 5:
+        r = round(x, max(sig - 1 - e, 0))
+        return str(int(r)) if r == int(r) else repr(r)
+    m = round(x / 10**e, sig - 1)
+    if abs(m) >= 10:  # rounding carried into the next decade
+        m, e = m / 10, e + 1
+    ms = str(int(m)) if m == int(m) else repr(m)
+    return f"{ms}\u00d710{str(e).translate(_SUPERSCRIPT)}"
+
+
+def display(obj, sig=3):
+    """The tree ``obj`` with every number replaced by :func:`format_number`'s string."""
+    if isinstance(obj, dict):
+        return {str(k): display(v, sig) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple, np.ndarray)):
+        return [display(v, sig) for v in obj]
+    if isinstance(obj, (int, float, np.integer, np.floating, np.bool_)):
+        return format_number(obj, sig)
+    return obj
