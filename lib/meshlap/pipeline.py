@@ -71,6 +71,9 @@ def _export_html(executed: Path, html: Path):
     exporter.embed_images = True
     body, _ = exporter.from_filename(str(executed))
     body = re.sub(r'<script[^>]+src="https?://[^"]*"[^>]*>\s*</script>', "", body)
+    # The lab template also imports mermaid from a CDN; no notebook here draws diagrams.
+    body = re.sub(r"<script[^>]*>(?:(?!</script>).)*cdnjs(?:(?!</script>).)*</script>", "", body,
+                  flags=re.S)
     tmp = html.with_suffix(".html.tmp")
     tmp.write_text(body, encoding="utf-8")
     os.replace(tmp, html)
@@ -112,6 +115,7 @@ def run_notebook(src, figures, build, quick=False, parameters=None):
 
     figures.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix=f".{stem}.", dir=figures))
+    work.chmod(0o755)  # mkdtemp makes it private; the figures are for everyone
     params = {"out_dir": str(work), "quick": bool(quick), **(parameters or {})}
     try:
         try:
