@@ -21,13 +21,14 @@ PDF       := $(if $(filter .,$(OUT)),report/report.pdf,$(OUT)/report.pdf)
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]_*.py))
 RESULTS   := $(patsubst notebooks/%.py,$(FIGURES)/%/results.json,$(NOTEBOOKS))
 LIBSRC    := $(wildcard lib/meshlap/*.py)
-REPORTSRC := $(wildcard report/*.typ report/*.bib)
+REPORTSRC := $(wildcard report/*.typ report/*.bib report/sections/*.typ)
 QUICKFLAG := $(if $(filter 1,$(QUICK)),--quick)
 
 .PHONY: help setup system-deps test unit quick-report report notebooks lint clean
 help:
 	@echo "make report       run every notebook headless, render figures, build report/report.pdf"
 	@echo "make test         unit tests + the quick pipeline end to end"
+	@echo "make unit         the unit tests only"
 	@echo "make setup        create .venv with the pinned versions (the two above do it themselves)"
 	@echo "make system-deps  install the Debian packages for offscreen OpenGL (root), or print the apt line"
 	@echo "make clean        remove generated figures, build/ and the PDF"
@@ -68,8 +69,12 @@ quick-report:
 test: $(STAMP)
 	$(PY) -m pytest -q
 
+# Only the unit tests (seconds, not minutes): what to run while editing lib/.
+unit: $(STAMP)
+	$(PY) -m pytest -q -m "not pipeline"
+
 lint: $(STAMP)
 	$(VENV)/bin/ruff check lib tests bench notebooks
 
 clean:
-	rm -rf build figures/[0-9]* figures/.[0-9]* report/report.pdf
+	rm -rf $(OUT)/build $(FIGURES)/[0-9]* $(FIGURES)/.[0-9]* $(PDF)

@@ -1,0 +1,41 @@
+// meshlap report. Built by `make report` (python -m meshlap.pipeline report); every number is
+// read from figures/NN_name/results.json and every figure from figures/NN_name/*.png.
+#import "lib.typ": *
+
+#set document(title: "Discrete Laplacians on triangle meshes", author: "meshlap")
+#set page(paper: "a4", margin: (x: 2.2cm, y: 2.4cm), numbering: "1")
+#set text(font: "New Computer Modern", size: 10.5pt, lang: "en")
+#set par(justify: true)
+#set heading(numbering: "1.1")
+#set math.equation(numbering: "(1)")
+#show figure.caption: set text(size: 9pt)
+#show table: set text(size: 9pt)
+#show link: set text(fill: rgb("#1f4e9a"))
+
+#let R1 = results("01_uniform")
+#let quick = R1.parameters.quick
+
+#align(center)[
+  #text(size: 17pt, weight: "bold")[Discrete Laplacians on triangle meshes]\
+  #v(0.3em)
+  #text(size: 11pt)[Curvature from the uniform and cotangent operators — a reproduction and
+  correction of coursework 2 of _Acquisition and Processing of 3D Geometry_]\
+  #v(0.3em)
+  #text(size: 9.5pt, fill: luma(60))[meshlap #R1.versions.meshlap · numpy #R1.versions.numpy ·
+  scipy #R1.versions.scipy · built with `make report`]
+]
+
+#if quick [
+  #block(fill: rgb("#fff4d6"), inset: 8pt, radius: 3pt, width: 100%)[
+    *Quick build.* This PDF was made by the quick pipeline (`make test`), which swaps the course
+    meshes for small procedural ones so that it runs anywhere in minutes. The numbers are real,
+    but they describe those meshes; `make report` builds the full report.
+  ]
+]
+
+#include "sections/00_intro.typ"
+#include "sections/01_uniform.typ"
+#include "sections/02_fundamental_forms.typ"
+#include "sections/03_cotan.typ"
+
+#bibliography("refs.bib", style: "ieee")

@@ -1,0 +1,37 @@
+#import "../lib.typ": *
+
+= Introduction
+
+This report studies two discrete Laplacians on triangle meshes — the uniform ("umbrella") graph
+Laplacian and the cotangent Laplace–Beltrami operator — and what they say about the curvature of
+a surface. It follows the plan of a classic coursework report (coursework 2 of UCL's
+_Acquisition and Processing of 3D Geometry_), reruns its experiments on the same course meshes,
+and corrects it where it was wrong. Each section names the notebook that produced its figures and
+numbers; the notebooks call the small library `meshlap`, whose functions are tested against
+analytic truths (a sphere, an ellipsoid, a torus, flat grids) and against libigl.
+
+*Reproducing this document.* `make report` creates the Python environment from the pinned
+versions, runs every notebook headless, renders every figure offscreen and compiles this PDF;
+`make test` runs the unit tests and the same pipeline on small meshes. No number in the text is
+typed by hand: each one is read from the `results.json` file the corresponding notebook wrote, and
+each such file records the meshes used (with their sha256), the parameters and the library
+versions.
+
+*Conventions.* A mesh is a pair $(V, F)$ of $n$ vertex positions and $m$ triangles. The cotangent
+matrix $C$ is symmetric and negative semi-definite, with rows summing to zero; $M$ is the diagonal
+(lumped) mass matrix of vertex areas, and $L = M^(-1) C$ is the pointwise Laplace–Beltrami
+operator, so that $L x = -2 H bold(n)$ for the vertex positions $x$ and the outward unit normal
+$bold(n)$. @tab-conventions compares this with three common libraries.
+
+#figure(
+  tbl((auto, auto, auto, auto),
+    ([library], [matrix], [sign], [curvature]),
+    [meshlap], [$C$, $M$ (Voronoi or barycentric)], [$C$ NSD, $C_(i i) < 0$], [pointwise ($M^(-1)$ applied)],
+    [libigl `cotmatrix`, `massmatrix`], [$C$, $M$], [same as meshlap], [`gaussian_curvature` integrated],
+    [gpytoolbox `cotangent_laplacian`], [$-C$], [PSD, $C_(i i) > 0$], [integrated (`angle_defect`)],
+    [robust-laplacian], [intrinsic-Delaunay $-C$, $M$], [PSD], [—],
+  ),
+  caption: [Sign and scaling conventions. "Integrated" curvature is the angle defect itself; the
+  pointwise value divides it by the vertex area. At boundary vertices meshlap uses the defect
+  $pi - sum theta$ (see @sec-uniform); libigl uses $2 pi - sum theta$ everywhere.],
+) <tab-conventions>
