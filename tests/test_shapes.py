@@ -362,3 +362,22 @@ def test_torus_total_gaussian_curvature_is_zero():
     cphi = (np.hypot(V[:, 0], V[:, 1]) - R) / r
     dA = r * (R + r * cphi) * (2 * np.pi / nu) * (2 * np.pi / nv)
     assert abs(np.sum(K * dA)) < 1e-12
+
+
+@pytest.mark.parametrize("count", [(3, 2), (8, 5), (48, 24)])
+def test_uv_sphere_closed_outward_on_sphere(count):
+    V, F = shapes.uv_sphere(radius=1.5, count=count)
+    nu, nv = count
+    assert len(V) == nu * (nv - 1) + 2 and len(F) == 2 * nu * (nv - 1)
+    assert euler_characteristic(V, F) == 2 and len(boundary_edges(F)) == 0
+    np.testing.assert_allclose(np.linalg.norm(V, axis=1), 1.5, rtol=1e-14)
+    centroids = V[F].mean(axis=1)
+    assert np.all(np.einsum("ij,ij->i", face_normals(V, F), centroids) > 0)
+
+
+def test_uv_sphere_is_crowded_at_the_poles():
+    # The point of this mesh: edge lengths vary strongly, although the curvature does not.
+    V, F = shapes.uv_sphere(count=(48, 24))
+    P = V[F]
+    lengths = np.linalg.norm(P[:, 1] - P[:, 0], axis=1)
+    assert lengths.max() / lengths.min() > 10

@@ -39,6 +39,7 @@ __all__ = [
     "procedural",
     "sphere",
     "sphere_curvature",
+    "uv_sphere",
     "torus",
     "torus_curvature",
 ]
@@ -327,6 +328,51 @@ def torus_curvature(V, R, r):
     cphi = np.clip((np.hypot(V[:, 0], V[:, 1]) - R) / r, -1.0, 1.0)
     rho = R + r * cphi
     return (R + 2.0 * r * cphi) / (2.0 * r * rho), cphi / (r * rho)
+
+
+def uv_sphere(radius=1.0, count=(48, 24)):
+    """Latitude-longitude sphere: strongly non-uniform sampling, crowded at the poles.
+
+    The true mean curvature is 1/r everywhere, so any variation of an estimator over this mesh is
+    the estimator's dependence on the sampling (section 1 of the report uses it for that).
+
+    Parameters
+    ----------
+    radius : float
+    count : (nu, nv) ints
+        nu samples around the z axis (>= 3), nv latitude bands (>= 2): nv − 1 rings of nu
+        vertices between the two poles.
+
+    Returns
+    -------
+    V : (nu*(nv−1) + 2, 3) float64 array
+        Ring vertices first (vertex ``i*(nv−1) + j``: longitude 2πi/nu, ring j from south to
+        north), then the south and the north pole. All exactly on the sphere.
+    F : (2*nu*(nv−1), 3) int64 array
+        Outward, closed, χ = 2.
+    """
+    _check_positive("uv_sphere", radius=radius)
+    nu, nv = count
+    _check_int("uv_sphere", 3, nu=nu)
+    _check_int("uv_sphere", 2, nv=nv)
+    nu, nv = int(nu), int(nv)
+    rings = nv - 1
+    theta = 2.0 * np.pi * np.arange(nu) / nu
+    polar = np.pi * (1.0 - np.arange(1, nv) / nv)  # south (near π) to north (near 0)
+    V = np.empty((nu, rings, 3), dtype=np.float64)
+    V[..., 0] = radius * np.cos(theta)[:, None] * np.sin(polar)[None, :]
+    V[..., 1] = radius * np.sin(theta)[:, None] * np.sin(polar)[None, :]
+    V[..., 2] = radius * np.cos(polar)[None, :]
+    V = np.concatenate([V.reshape(-1, 3), [[0.0, 0.0, -radius], [0.0, 0.0, radius]]])
+    south, north = nu * rings, nu * rings + 1
+    i = np.arange(nu, dtype=np.int64)
+    i1 = (i + 1) % nu
+    # Bands as for the cylinder (z grows with j, so X_θ × X_z is outward), then the two fans.
+    bands = _grid_faces(nu, rings, wrap_u=True, wrap_v=False)
+    top = rings - 1
+    south_fan = np.stack([np.full(nu, south), i1 * rings, i * rings], axis=1)
+    north_fan = np.stack([np.full(nu, north), i * rings + top, i1 * rings + top], axis=1)
+    return _out(V, np.concatenate([bands, south_fan, north_fan]).astype(np.int64))
 
 
 def cylinder_open(radius=1.0, height=2.0, nu=64, nv=16):
