@@ -1,0 +1,376 @@
+"""Invariants and analytic truths of meshlap.operators, and agreement with libigl."""
+
+from __future__ import annotations
+
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+import trimesh
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from meshlap.mesh import MeshError, boundary_vertices
+from meshlap.operators import (
+    CotanPattern,
+    DegenerateFaceWarning,
+    cotan_matrix,
+    cotan_pattern,
+    face_cotangents,
+    inverse_mass,
+    laplace_beltrami,
+    mass_matrix,
+    uniform_laplacian,
+)
+from scipy.spatial import Delaunay
+
+igl = pytest.importorskip("igl")
+
+
+# ---------------------------------------------------------------------------------------------
+# meshes
+
+
+def torus(R=1.0, r=0.4, nu=24, nv=11):
+    u = np.linspace(0, 2 * np.pi, nu, endpoint=False)
+    v = np.linspace(0, 2 * np.pi, nv, endpoint=False)
+    U, W = np.meshgrid(u, v, indexing="ij")
+    V = np.stack(
+        [(R + r * np.cos(W)) * np.cos(U), (R + r * np.cos(W)) * np.sin(U), r * np.sin(W)], -1
+    ).reshape(-1, 3)
+    i, j = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
+    a = i * nv + j
+    b = (i + 1) % nu * nv + j
+    c = (i + 1) % nu * nv + (j + 1) % nv
+    d = i * nv + (j + 1) % nv
+    F = np.concatenate([np.stack([a, b, c], -1), np.stack([a, c, d], -1)]).reshape(-1, 3)
+    return V, F.astype(np.int64)
+
+
+def grid(k=7):
+    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k), indexing="ij")
+    V = np.stack([x.ravel(), y.ravel(), np.zeros(k * k)], 1)
+    i, j = np.meshgrid(np.arange(k - 1), np.arange(k - 1), indexing="ij")
+    a = (i * k + j).ravel()
+    F = np.concatenate([np.stack([a, a + k, a + k + 1], 1), np.stack([a, a + k + 1, a + 1], 1)])
+    return V, F.astype(np.int64)
+
+
+def jittered_delaunay(k=9, seed=0):
+    rng = np.random.default_rng(seed)
+    x, y = np.meshgrid(np.linspace(0, 1, k), np.linspace(0, 1, k), indexing="ij")
+    xy = np.stack([x.ravel(), y.ravel()], 1)
+    interior = (xy > 0).all(1) & (xy < 1).all(1)
+    xy[interior] += rng.uniform(-0.3, 0.3, (interior.sum(), 2)) / (k - 1)
+    F = Delaunay(xy).simplices.astype(np.int64)
+    # Delaunay's orientation is arbitrary per run; make all faces counter-clockwise.
+    u, w = xy[F[:, 1]] - xy[F[:, 0]], xy[F[:, 2]] - xy[F[:, 0]]
+    d = u[:, 0] * w[:, 1] - u[:, 1] * w[:, 0]
+    F[d < 0] = F[d < 0][:, [0, 2, 1]]
+    return np.column_stack([xy, np.zeros(len(xy))]), F
+
+
+def icosphere():
+    m = trimesh.creation.icosphere(subdivisions=2)
+    return np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64)
+
+
+def tetrahedron():
+    V = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], dtype=np.float64)
+    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]], dtype=np.int64)
+    return V, F
+
+
+MESH_DIR = os.environ.get("MESHLAP_MESH_DIR")
+CLOSED = ["armadillo.obj", "bumpy-cube-small.obj", "bunny.obj", "camel.obj", "cube.obj"]
+OPEN = ["cow_small_manifold2.obj", "curvatures/lilium_s.obj", "curvatures/plane.obj"]
+
+
+def load(name):
+    if not MESH_DIR or not (Path(MESH_DIR) / name).is_file():
+        pytest.skip(f"{name} not found (MESHLAP_MESH_DIR unset or incomplete)")
+    m = trimesh.load(Path(MESH_DIR) / name, process=False)
+    return np.asarray(m.vertices, dtype=np.float64), np.asarray(m.faces, dtype=np.int64)
+
+
+SYNTHETIC = {"icosphere": icosphere, "torus": torus, "grid": grid, "delaunay": jittered_delaunay}
+
+
+def rel_err(A, B):
+    A, B = sp.csr_matrix(A), sp.csr_matrix(B)
+    return abs(A - B).max() / abs(B).max()
+
+
+# ---------------------------------------------------------------------------------------------
+# agreement with libigl
+
+
+def _check_against_igl(V, F):
+    C, M = laplace_beltrami(V, F)
+    assert rel_err(C, igl.cotmatrix(V, F)) < 1e-10
+    assert rel_err(M, igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI)) < 1e-10
+    Mb = mass_matrix(V, F, kind="barycentric")
+    assert rel_err(Mb, igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_BARYCENTRIC)) < 1e-10
+    assert rel_err(mass_matrix(V, F), M) == 0
+
+
+@pytest.mark.parametrize("name", SYNTHETIC)
+def test_matches_libigl_synthetic(name):
+    _check_against_igl(*SYNTHETIC[name]())
+
+
+@pytest.mark.parametrize("name", CLOSED + OPEN)
+def test_matches_libigl_course_meshes(name):
+    _check_against_igl(*load(name))
+
+
+# ---------------------------------------------------------------------------------------------
+# invariants
+
+
+@pytest.mark.parametrize("name", SYNTHETIC)
+def test_cotan_symmetric_rows_sum_to_zero_nsd(name):
+    V, F = SYNTHETIC[name]()
+    C = cotan_matrix(V, F)
+    assert isinstance(C, sp.csr_matrix) and C.shape == (len(V), len(V))
+    assert C.has_sorted_indices
+    assert abs(C - C.T).max() == 0
+    scale = abs(C).max()
+    assert np.abs(C @ np.ones(len(V))).max() < 1e-12 * scale
+    evals = np.linalg.eigvalsh(C.toarray())
+    assert evals.max() < 1e-10 * scale
+    X = np.random.default_rng(1).normal(size=(len(V), 20))
+    assert np.all(np.einsum("ij,ij->j", X, C @ X) <= 1e-12 * scale)
+
+
+def test_mass_sums_to_area_and_is_positive():
+    for make in SYNTHETIC.values():
+        V, F = make()
+        area = trimesh.Trimesh(V, F, process=False).area
+        for kind in ("voronoi", "barycentric"):
+            d = mass_matrix(V, F, kind).diagonal()
+            assert d.min() > 0
+            assert d.sum() == pytest.approx(area, rel=1e-12)
+
+
+@pytest.mark.parametrize("make", [grid, jittered_delaunay])
+def test_linear_precision_on_flat_meshes(make):
+    V, F = make()
+    C = cotan_matrix(V, F)
+    inner = ~boundary_vertices(F, len(V))
+    assert inner.sum() > 10
+    rng = np.random.default_rng(2)
+    for _ in range(3):
+        x = V @ rng.normal(size=3) + rng.normal()
+        assert np.abs((C @ x)[inner]).max() < 1e-12
+    # ... which the uniform Laplacian only has on the regular grid
+    if make is jittered_delaunay:
+        assert np.abs((uniform_laplacian(F, len(V)) @ V[:, 0])[inner]).max() > 1e-3
+
+
+def test_rigid_motion_invariance():
+    V, F = torus()
+    Q, _ = np.linalg.qr(np.random.default_rng(3).normal(size=(3, 3)))
+    W = V @ Q.T + np.array([5.0, -3.0, 100.0])
+    C0, M0 = laplace_beltrami(V, F)
+    C1, M1 = laplace_beltrami(W, F)
+    assert rel_err(C1, C0) < 1e-12
+    assert rel_err(M1, M0) < 1e-12
+
+
+@pytest.mark.parametrize("s", [1e6, 1e-6])
+def test_scaling(s):
+    V, F = icosphere()
+    C0, M0 = laplace_beltrami(V, F)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DegenerateFaceWarning)
+        C1, M1 = laplace_beltrami(s * V, F)
+    assert rel_err(C1, C0) < 1e-12
+    assert rel_err(M1, s * s * M0) < 1e-12
+
+
+def test_regular_tetrahedron_analytic():
+    V, F = tetrahedron()
+    C = cotan_matrix(V, F).toarray()
+    off = C[~np.eye(4, dtype=bool)]
+    np.testing.assert_allclose(off, 1 / np.sqrt(3), rtol=1e-14)
+    np.testing.assert_allclose(np.diag(C), -3 / np.sqrt(3), rtol=1e-14)
+    np.testing.assert_allclose(face_cotangents(V, F), 1 / np.sqrt(3), rtol=1e-14)
+    # Equilateral faces: Voronoi and barycentric areas coincide, a third of the face areas each.
+    face_area = np.sqrt(3) / 4 * 8  # edge length 2√2
+    np.testing.assert_allclose(mass_matrix(V, F).diagonal(), face_area, rtol=1e-14)
+
+
+def test_obtuse_triangle_mixed_area():
+    V = np.array([[0, 0, 0], [4, 0, 0], [2, 0.5, 0]], dtype=np.float64)  # obtuse at vertex 2
+    F = np.array([[0, 1, 2]])
+    area = 1.0
+    np.testing.assert_allclose(mass_matrix(V, F).diagonal(), [area / 4, area / 4, area / 2])
+    np.testing.assert_allclose(mass_matrix(V, F, "barycentric").diagonal(), area / 3)
+
+
+def test_unknown_mass_kind():
+    V, F = tetrahedron()
+    with pytest.raises(ValueError, match="voronoi.*barycentric"):
+        mass_matrix(V, F, kind="full")
+    with pytest.raises(ValueError, match="voronoi"):
+        laplace_beltrami(V, F, mass="circumcentric")
+
+
+def test_bad_input_raises_mesh_error():
+    V, F = tetrahedron()
+    with pytest.raises(MeshError, match="mesh: face indices"):
+        cotan_matrix(V, F + 1)
+    with pytest.raises(MeshError, match="shape"):
+        cotan_matrix(V[:, :2], F)
+    with pytest.raises(MeshError, match="different faces"):
+        cotan_matrix(V, F[:, [0, 2, 1]], pattern=cotan_pattern(F, 4))
+
+
+# ---------------------------------------------------------------------------------------------
+# the cached pattern
+
+
+@pytest.mark.parametrize("name", SYNTHETIC)
+def test_cached_pattern_is_identical(name):
+    V, F = SYNTHETIC[name]()
+    pattern = cotan_pattern(F, len(V))
+    assert isinstance(pattern, CotanPattern)
+    with pytest.raises(AttributeError):
+        pattern.n = 3
+    assert not pattern.indices.flags.writeable
+    W = V + 0.01 * np.random.default_rng(4).normal(size=V.shape)
+    for X in (V, W):
+        for kind in ("voronoi", "barycentric"):
+            C0, M0 = laplace_beltrami(X, F, mass=kind)
+            C1, M1 = laplace_beltrami(X, F, mass=kind, pattern=pattern)
+            assert (C0 != C1).nnz == 0 and (M0 != M1).nnz == 0
+            np.testing.assert_array_equal(C0.indices, C1.indices)
+        assert (cotan_matrix(X, F, pattern=pattern) != cotan_matrix(X, F)).nnz == 0
+    assert (uniform_laplacian(F, len(V), pattern=pattern) != uniform_laplacian(F, len(V))).nnz == 0
+    # one matrix's in-place edits must not reach the pattern or the next matrix
+    C = cotan_matrix(V, F, pattern=pattern)
+    C.data[:] = 0
+    C.eliminate_zeros()
+    assert (cotan_matrix(V, F, pattern=pattern) != cotan_matrix(V, F)).nnz == 0
+
+
+# ---------------------------------------------------------------------------------------------
+# degenerate input
+
+
+def _degenerate_mesh():
+    V, F = icosphere()
+    n = len(V)
+    # a repeated vertex position, a collinear triple, and a face repeating an index
+    V = np.vstack([V, V[0], [2.0, 0, 0], [3.0, 0, 0], [4.0, 0, 0]])
+    F = np.vstack([F, [[0, 1, n], [n + 1, n + 2, n + 3], [n + 1, n + 1, n + 2]]])
+    return V, F
+
+
+def test_zero_area_faces_warn_with_count_and_stay_finite():
+    V, F = _degenerate_mesh()
+    with pytest.warns(DegenerateFaceWarning, match=r"^mesh: 3 zero-area faces") as rec:
+        C, M = laplace_beltrami(V, F)
+    assert len(rec) == 1
+    assert np.isfinite(C.data).all() and np.isfinite(M.data).all()
+    assert abs(C - C.T).max() == 0
+    assert np.abs(C @ np.ones(len(V))).max() < 1e-12
+    # the degenerate faces contribute nothing: same matrix as without them
+    C0 = cotan_matrix(V, F[:-3])
+    assert abs(C - C0).max() == 0
+    with pytest.warns(DegenerateFaceWarning, match="3 zero-area"):
+        cot = face_cotangents(V, F)
+    assert np.isfinite(cot).all() and (cot[-3:] == 0).all()
+
+
+def test_non_finite_vertices_are_dropped_not_propagated():
+    V, F = icosphere()
+    V = V.copy()
+    V[0] = np.nan
+    with pytest.warns(DegenerateFaceWarning, match="5 zero-area faces"):
+        C = cotan_matrix(V, F)
+    assert np.isfinite(C.data).all()
+
+
+def test_clamp_bounds_cotangents():
+    V = np.array([[0, 0, 0], [1, 0, 0], [0.5, 0.01, 0], [0.5, -1, 0]], dtype=np.float64)
+    F = np.array([[0, 1, 2], [0, 3, 1]])
+    raw = face_cotangents(V, F)
+    assert np.abs(raw).max() > 19.1
+    with pytest.warns(DegenerateFaceWarning, match=r"cotangents? clamped to \|cot\| <= 19\.1"):
+        cot = face_cotangents(V, F, clamp=19.1)
+    assert np.abs(cot).max() == pytest.approx(19.1)
+    with pytest.warns(DegenerateFaceWarning, match="clamped"):
+        C = cotan_matrix(V, F, clamp=19.1)
+    off = C - sp.diags(C.diagonal())
+    assert abs(off).max() <= 19.1 + 1e-12  # ½(cot α + cot β), each |cot| ≤ 19.1
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DegenerateFaceWarning)
+        cotan_matrix(V, F, clamp=1e3)  # nothing to clamp: no warning
+
+
+def test_isolated_vertex():
+    V, F = tetrahedron()
+    V = np.vstack([V, [5.0, 5, 5]])
+    L = uniform_laplacian(F, len(V))
+    assert L.shape == (5, 5)
+    assert L[4].nnz == 0 or not L[4].toarray().any()
+    np.testing.assert_allclose(L.toarray()[:4, :4], np.full((4, 4), 1 / 3) - 4 / 3 * np.eye(4))
+    C, M = laplace_beltrami(V, F)
+    assert M.diagonal()[4] == 0 and not C.toarray()[4].any()
+    Minv = inverse_mass(M)
+    assert np.isfinite(Minv.data).all() and Minv.diagonal()[4] == 0
+    np.testing.assert_allclose(Minv.diagonal()[:4], 1 / M.diagonal()[:4])
+
+
+def test_uniform_laplacian_rows():
+    V, F = torus()
+    L = uniform_laplacian(F, len(V))
+    assert np.abs(L @ np.ones(len(V))).max() < 1e-15
+    np.testing.assert_array_equal(L.diagonal(), -1.0)
+    # on the regular torus grid every vertex has 6 neighbours
+    off = L - sp.diags(L.diagonal())
+    np.testing.assert_allclose(off.data[off.data != 0], 1 / 6)
+
+
+# ---------------------------------------------------------------------------------------------
+# property tests on random, possibly corrupted meshes
+
+
+@st.composite
+def random_meshes(draw):
+    n = draw(st.integers(5, 12))
+    seed = draw(st.integers(0, 2**32 - 1))
+    rng = np.random.default_rng(seed)
+    V = rng.normal(size=(n, 3))
+    m = draw(st.integers(1, 20))
+    F = np.array([rng.choice(n, 3, replace=False) for _ in range(m)], dtype=np.int64)
+    corruption = draw(st.sampled_from(["none", "duplicate", "collinear", "both", "tiny"]))
+    if corruption in ("duplicate", "both"):
+        V[1] = V[0]
+    if corruption in ("collinear", "both"):
+        V[2] = V[0] + 0.37 * (V[3] - V[0])
+        V[4 % n] = V[0] - 2.5 * (V[3] - V[0])
+        F = np.vstack([F, [0, 1, 2]]) if corruption == "collinear" else F
+    if corruption == "tiny":
+        V *= 1e-150
+    return V, F
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(random_meshes())
+def test_random_meshes_finite_symmetric_rows_sum_zero(mesh):
+    V, F = mesh
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DegenerateFaceWarning)
+        C, M = laplace_beltrami(V, F)
+        L = uniform_laplacian(F, len(V))
+    assert np.isfinite(C.data).all() and np.isfinite(M.data).all()
+    assert abs(C - C.T).max() == 0
+    scale = max(abs(C).max(), 1.0)
+    assert np.abs(C @ np.ones(len(V))).max() <= 1e-12 * scale
+    assert np.abs(L @ np.ones(len(V))).max() <= 1e-12
+    assert (M.diagonal() >= 0).all()
