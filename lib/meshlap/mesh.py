@@ -7,6 +7,9 @@ Everything here is vectorised; nothing loops over vertices or faces in Python.
 
 from __future__ import annotations
 
+import dataclasses
+import re
+
 import numpy as np
 
 
@@ -48,9 +51,24 @@ def edges(F, return_counts=False):
     counts : (e,) int64 array, only if ``return_counts``
     """
     H = np.sort(halfedges(F), axis=1)
-    E, counts = np.unique(H, axis=0, return_counts=True)
-    E = E.reshape(-1, 2).astype(np.int64)
+    # Sorting one int64 key per edge is ~10x faster than np.unique(axis=0) on rows; the order
+    # is the same (lexicographic on (i, j)).
+    n = int(H.max()) + 1 if H.size else 1
+    keys, counts = np.unique(H[:, 0] * n + H[:, 1], return_counts=True)
+    E = np.stack([keys // n, keys % n], axis=1).astype(np.int64)
     return (E, counts.astype(np.int64)) if return_counts else E
+
+
+def _unique_row_count(A):
+    """Number of distinct rows of a non-negative int array with 2 or 3 columns."""
+    A = np.asarray(A, dtype=np.int64)
+    n = int(A.max()) + 1 if A.size else 1
+    if n ** A.shape[1] >= 2**63:  # keys would overflow int64: fall back to the slow row sort
+        return np.unique(A, axis=0).shape[0]
+    keys = np.zeros(len(A), dtype=np.int64)
+    for col in A.T:  # 2 or 3 columns
+        keys = keys * n + col
+    return np.unique(keys).size
 
 
 def boundary_edges(F):
@@ -104,3 +122,617 @@ def euler_characteristic(V, F):
     F = np.asarray(F, dtype=np.int64)
     used = np.unique(F).size
     return int(used - len(edges(F)) + len(F))
+
+
+# ---------------------------------------------------------------------------------------------
+# Array validation, loading, saving
+# ---------------------------------------------------------------------------------------------
+
+#: File types that :func:`load_mesh` reads (lower-case suffixes).
+SUPPORTED_EXTENSIONS = (".obj", ".ply", ".off", ".stl")
+
+#: Faces whose smallest corner angle is below this (in degrees) count as slivers in
+#: :func:`check_mesh`.
+SLIVER_ANGLE_DEG = 1.0
+
+
+class MeshWarning(UserWarning):
+    """Something about a mesh that was handled but that the caller should know (e.g. polygons
+    triangulated on load)."""
+
+
+def _one_line(text, limit=200):
+    """Collapse whitespace so an exception text fits in a one-line message."""
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def validate(V, F, source="mesh"):
+    """Check and convert mesh arrays; the checks :func:`load_mesh` applies to every file.
+
+    Parameters
+    ----------
+    V : (n, 3) array_like of real numbers
+        Vertex positions; every coordinate finite.
+    F : (m, 3) array_like of integers
+        Triangles as vertex indices, each in ``[0, n)``; ``m >= 1``. Floats holding exact
+        integers are accepted and converted; anything else is refused.
+    source : str
+        Names the mesh in error messages (a file name, or ``"mesh"``).
+
+    Returns
+    -------
+    V : (n, 3) float64 C-contiguous array
+    F : (m, 3) int64 C-contiguous array
+        The inputs themselves when they already have that dtype and layout, else copies.
+
+    Raises
+    ------
+    MeshError
+        One line ``"<source>: <fault>"``: non-numeric data, wrong shape, no faces, NaN/inf
+        coordinates, non-integer, negative or out-of-range face indices.
+    """
+    try:
+        V = np.asarray(V)
+        F = np.asarray(F)
+    except (ValueError, TypeError) as exc:  # ragged nested lists
+        raise MeshError(f"{source}: arrays are not rectangular ({_one_line(exc)})") from None
+    if V.dtype.kind not in "biuf":
+        raise MeshError(f"{source}: vertex array has non-numeric dtype {V.dtype}")
+    if F.dtype.kind not in "biuf":
+        raise MeshError(f"{source}: face array has non-numeric dtype {F.dtype}")
+    if F.size == 0:
+        raise MeshError(f"{source}: no faces")
+    if V.ndim != 2 or V.shape[1] != 3:
+        raise MeshError(f"{source}: vertex array has shape {V.shape}, expected (n, 3)")
+    if F.ndim != 2 or F.shape[1] != 3:
+        raise MeshError(f"{source}: face array has shape {F.shape}, expected (m, 3) triangles")
+    V = np.ascontiguousarray(V, dtype=np.float64)
+    bad = ~np.isfinite(V)
+    if bad.any():
+        row = int(np.flatnonzero(bad.any(axis=1))[0])
+        raise MeshError(
+            f"{source}: {int(bad.any(axis=1).sum())} vertices have NaN/inf coordinates "
+            f"(first: vertex {row} = {V[row].tolist()})"
+        )
+    if F.dtype.kind == "f":
+        if not np.isfinite(F).all() or (F != np.round(F)).any():
+            raise MeshError(f"{source}: face indices are not integers")
+    elif F.dtype.kind == "u" and F.size and F.max() > np.iinfo(np.int64).max:
+        raise MeshError(f"{source}: face index {F.max()} out of range ({len(V)} vertices)")
+    F = np.ascontiguousarray(F, dtype=np.int64)
+    lo, hi = int(F.min()), int(F.max())
+    if lo < 0:
+        raise MeshError(f"{source}: negative face index {lo}")
+    if hi >= len(V):
+        raise MeshError(
+            f"{source}: face index {hi} out of range ({len(V)} vertices, valid 0..{len(V) - 1})"
+        )
+    return V, F
+
+
+# Every pattern starts with a literal ("\n", "#", "/") so the regex engine can skip ahead; the
+# text is normalised first so that every line starts right after a "\n".
+_OBJ_INDENT = re.compile(rb"\n[ ]+")
+_OBJ_COMMENT = re.compile(rb"#[^\n]*")
+_OBJ_F_RECORD = re.compile(rb"\nf ([^\n]*)")
+# Material, object, group and smoothing statements only split trimesh's result into several
+# geometries (each with a copy of the whole vertex list); dropping them keeps one mesh with the
+# file's vertex and face order. OBJ indices are global, so nothing else changes.
+_OBJ_SPLITTERS = re.compile(rb"\n(?:usemtl|mtllib|o|g|s)(?= |\n)[^\n]*")
+# Texture/normal/parameter vertices and the "/vt/vn" parts of face corners.
+_OBJ_ATTRIBUTES = re.compile(rb"\nv[tnp] [^\n]*")
+_OBJ_SLASHES = re.compile(rb"/[^ \n]*")
+
+
+def _tokens_per_line(text):
+    """Whitespace-separated tokens on each line of ``text`` (bytes, lines split by "\\n")."""
+    arr = np.frombuffer(text, dtype=np.uint8)
+    sep = (arr == ord(" ")) | (arr == ord("\n"))
+    starts = ~sep & np.concatenate([[True], sep[:-1]])
+    line = np.cumsum(arr == ord("\n"))
+    return np.bincount(line[starts], minlength=text.count(b"\n") + 1)
+
+
+def _obj_scan(data, source):
+    """Check an OBJ file where trimesh's loader does not, and simplify it for trimesh.
+
+    Returns ``(text, n_vertex_lines, expected_triangles, n_polygons)``, where ``text`` holds only
+    ``v x y z`` and ``f i j k ...`` lines that trimesh parses in file order. Raises MeshError for
+    faces with fewer than 3 vertices, non-integer or zero indices, indices out of range, and
+    relative indices that trimesh would resolve wrongly (it resolves them against the last
+    vertex of the file, not the last one before the face).
+    """
+    # trimesh silently drops indented or tab-separated lines and refuses trailing comments.
+    data = data.replace(b"\r\n", b"\n").replace(b"\r", b"\n").replace(b"\\\n", b"")
+    data = b"\n" + data.replace(b"\t", b" ") + b"\n"
+    data = _OBJ_INDENT.sub(b"\n", data)
+    if b"#" in data:
+        data = _OBJ_COMMENT.sub(b"", data)
+    data = _OBJ_ATTRIBUTES.sub(b"", _OBJ_SPLITTERS.sub(b"", data))
+    if b"/" in data:
+        data = _OBJ_SLASHES.sub(b"", data)
+    n_v = data.count(b"\nv ")
+    records = _OBJ_F_RECORD.findall(data)
+    if not records:
+        return data, n_v, None, 0
+    joined = b"\n".join(records)
+    corners = _tokens_per_line(joined)
+    if (corners < 3).any():
+        k = int(np.flatnonzero(corners < 3)[0])
+        raise MeshError(f"{source}: face record {k + 1} has {corners[k]} vertices, need 3 or more")
+    try:
+        idx = np.array(joined.split()).astype(np.int64)
+    except (ValueError, OverflowError):
+        raise MeshError(f"{source}: malformed face record (indices must be integers)") from None
+    if (idx == 0).any():
+        raise MeshError(f"{source}: face index 0 (OBJ indices start at 1)")
+    if idx.max() > n_v:
+        raise MeshError(
+            f"{source}: face index {int(idx.max())} out of range ({n_v} vertices, OBJ "
+            f"indices 1..{n_v})"
+        )
+    if (idx < 0).any():
+        if data.find(b"\nv ", data.find(b"\nf ")) >= 0:
+            raise MeshError(
+                f"{source}: relative (negative) face indices with vertices defined after "
+                "faces are not supported"
+            )
+        if idx.min() < -n_v:
+            raise MeshError(
+                f"{source}: relative face index {int(idx.min())} out of range ({n_v} vertices)"
+            )
+    return data, n_v, int((corners - 2).sum()), int((corners > 3).sum())
+
+
+def _off_face_count(data):
+    """Face count from an OFF header, or None when it cannot be read."""
+    tokens = []
+    for line in data[:4096].decode("latin-1").splitlines():
+        line = line.split("#", 1)[0].strip()
+        if line:
+            tokens.extend(line.split())
+        if len(tokens) >= 4:
+            break
+    if tokens and tokens[0].upper().endswith("OFF"):
+        tokens = tokens[1:]
+    try:
+        return int(tokens[1])
+    except (IndexError, ValueError):
+        return None
+
+
+def _merge_exact_duplicates(V, F):
+    """Merge vertices with identical coordinates, keeping first-occurrence order.
+
+    Only for STL, which stores a triangle soup with no shared vertices at all.
+    """
+    _, first, inverse = np.unique(V, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(first, kind="stable")
+    rank = np.empty_like(order)
+    rank[order] = np.arange(order.size)
+    return V[first[order]], rank[inverse.ravel()][F]
+
+
+def load_mesh(path):
+    """Read a triangle mesh from an OBJ, PLY, OFF or STL file.
+
+    trimesh does the parsing with ``process=False`` (and ``maintain_order=True`` for OBJ), so no
+    vertex is merged, dropped or reordered: vertex ``i`` is the file's ``i``-th vertex, including
+    vertices no face uses. Measured with trimesh 5.2.4: with ``maintain_order=False`` trimesh
+    splits and reorders OBJ vertices that carry ``vt``/``vn`` references and drops unreferenced
+    ones, so the flag matters.
+
+    What else happens:
+
+    - OBJ ``usemtl``/``mtllib``/``o``/``g``/``s`` lines are ignored (trimesh would split the file
+      into one copy of the vertex list per material); the result is a single mesh in file order.
+    - Polygons (quads, n-gons) are fan-triangulated by trimesh; a :class:`MeshWarning` says how
+      many. For OBJ the face order follows the file; for PLY and OFF trimesh puts the file's
+      triangles first and the triangulated polygons after them.
+    - STL has no shared vertices; vertices with bit-identical coordinates are merged (first
+      occurrence order) so the result has connectivity.
+    - A file holding several meshes (a trimesh Scene, e.g. a multi-solid STL) is concatenated in
+      trimesh's geometry order.
+    - OBJ relative (negative) indices are resolved when all vertices precede the faces.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    V : (n, 3) float64 C-contiguous array
+    F : (m, 3) int64 array
+
+    Raises
+    ------
+    MeshError
+        One line ``"<path>: <fault>"``: missing or unreadable file, unsupported extension,
+        unparseable content, no faces, faces with fewer than 3 vertices, NaN/inf coordinates,
+        face indices out of range. trimesh's and NumPy's own exceptions never escape.
+    """
+    import os
+    import warnings
+
+    source = os.fspath(path)
+    ext = os.path.splitext(source)[1].lower()
+    if ext not in SUPPORTED_EXTENSIONS:
+        raise MeshError(
+            f"{source}: unsupported file type {ext or '(no extension)'!r}; "
+            f"supported: {', '.join(SUPPORTED_EXTENSIONS)}"
+        )
+    try:
+        with open(source, "rb") as fh:
+            data = fh.read()
+    except FileNotFoundError:
+        raise MeshError(f"{source}: no such file") from None
+    except IsADirectoryError:
+        raise MeshError(f"{source}: is a directory") from None
+    except OSError as exc:
+        raise MeshError(f"{source}: cannot read ({exc.strerror or _one_line(exc)})") from None
+    if not data.strip():
+        raise MeshError(f"{source}: empty file")
+
+    expected = None  # triangles the file should give, when it can be known
+    polygons = 0
+    kwargs = {}
+    if ext == ".obj":
+        data, n_v_file, expected, polygons = _obj_scan(data, source)
+        kwargs = {"maintain_order": True, "skip_materials": True, "group_material": False}
+
+    import io
+
+    import trimesh
+
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # trimesh's RuntimeWarnings on garbage input
+            loaded = trimesh.load(io.BytesIO(data), file_type=ext[1:], process=False, **kwargs)
+    except MeshError:
+        raise
+    except Exception as exc:  # trimesh raises anything from IndexError to struct.error
+        raise MeshError(
+            f"{source}: cannot parse {ext[1:].upper()} ({type(exc).__name__}: {_one_line(exc)})"
+        ) from None
+
+    if isinstance(loaded, trimesh.Scene):
+        parts = [g for g in loaded.geometry.values() if hasattr(g, "faces") and len(g.faces)]
+    else:
+        parts = [loaded] if hasattr(loaded, "faces") and len(loaded.faces) else []
+    if not parts:
+        raise MeshError(f"{source}: no faces (empty or unreadable {ext[1:].upper()} file)")
+    try:
+        Vs = [np.asarray(g.vertices, dtype=np.float64) for g in parts]
+        if any(v.ndim != 2 or v.shape[1] != 3 for v in Vs):
+            shape = next(v.shape for v in Vs if v.ndim != 2 or v.shape[1] != 3)
+            raise MeshError(f"{source}: vertices have shape {shape}, expected 3 coordinates")
+        offsets = np.cumsum([0] + [len(v) for v in Vs[:-1]])
+        V = np.concatenate(Vs, axis=0)
+        F = np.concatenate(
+            [np.asarray(g.faces, dtype=np.int64) + o for g, o in zip(parts, offsets, strict=True)]
+        )
+    except MeshError:
+        raise
+    except Exception as exc:
+        raise MeshError(f"{source}: cannot read mesh arrays ({_one_line(exc)})") from None
+
+    if ext == ".obj" and len(V) != n_v_file:
+        raise MeshError(
+            f"{source}: read {len(V)} vertices but the file has {n_v_file} vertex lines"
+        )
+    if ext == ".ply":
+        raw = loaded.metadata.get("_ply_raw", {}) if len(parts) == 1 else {}
+        face_element = raw.get("face", {}) if isinstance(raw, dict) else {}
+        if "length" in face_element:
+            records = int(face_element["length"])
+            polygons = -1 if len(F) > records else 0
+            expected = len(F) if len(F) > records else records
+    if ext == ".off":
+        records = _off_face_count(data)
+        if records is not None:
+            polygons = -1 if len(F) > records else 0
+            expected = len(F) if len(F) > records else records
+    if expected is not None and len(F) != expected:
+        raise MeshError(
+            f"{source}: file describes {expected} triangles but {len(F)} were read "
+            "(polygons that could not be triangulated?)"
+        )
+    if polygons:
+        what = f"{polygons} polygon faces" if polygons > 0 else "polygon faces"
+        warnings.warn(
+            f"{source}: {what} (quads/n-gons) fan-triangulated on load; {len(F)} triangles",
+            MeshWarning,
+            stacklevel=2,
+        )
+    if ext == ".stl":
+        V, F = _merge_exact_duplicates(V, F)
+    return validate(V, F, source=source)
+
+
+def save_mesh(path, V, F):
+    """Write a mesh as OBJ, atomically.
+
+    Coordinates are written with ``%.17g``, which round-trips every float64 exactly, so
+    ``load_mesh(path)`` returns bit-identical arrays. The file is written to a temporary file in
+    the same folder and moved into place with ``os.replace``: a reader sees the old file or the
+    complete new one, never a partial write.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        Must end in ``.obj``.
+    V : (n, 3) float array
+    F : (m, 3) int array, 0-based
+
+    Raises
+    ------
+    MeshError
+        Invalid arrays (see :func:`validate`), a path not ending in ``.obj``, or a folder that
+        cannot be written.
+    """
+    import os
+    import tempfile
+
+    target = os.fspath(path)
+    if os.path.splitext(target)[1].lower() != ".obj":
+        raise MeshError(f"{target}: save_mesh writes OBJ only; use a .obj file name")
+    V, F = validate(V, F, source=target)
+    # One %-format over the whole array: C speed, no Python loop over rows.
+    header = f"# meshlap OBJ: {len(V)} vertices, {len(F)} faces\n"
+    body = ("v %.17g %.17g %.17g\n" * len(V)) % tuple(V.ravel().tolist())
+    body += ("f %d %d %d\n" * len(F)) % tuple((F + 1).ravel().tolist())
+    folder = os.path.dirname(os.path.abspath(target))
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(
+            dir=folder, prefix="." + os.path.basename(target) + ".", suffix=".tmp"
+        )
+        with os.fdopen(fd, "w", encoding="ascii", newline="\n") as fh:
+            fh.write(header)
+            fh.write(body)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, target)
+        tmp = None
+    except OSError as exc:
+        raise MeshError(f"{target}: cannot write ({exc.strerror or _one_line(exc)})") from None
+    finally:
+        if tmp is not None and os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+# ---------------------------------------------------------------------------------------------
+# Checking
+# ---------------------------------------------------------------------------------------------
+
+
+def vertex_fan_counts(F, n):
+    """Number of face fans (edge-connected groups of incident faces) around each vertex.
+
+    A manifold vertex has exactly one fan (a disk, or a half disk on the boundary); a pinched
+    (non-manifold) vertex, where two cones or sheets touch at a point, has more; an unreferenced
+    vertex has none. Corners ``(face, k)`` are the graph's nodes; two corners at the same vertex
+    ``v`` are linked when their faces share an edge ``(v, w)`` (through a bipartite graph of corners
+    and "edge at ``v``" keys, so edges with more than two faces link all of them); the fans are
+    the connected components, found with ``scipy.sparse.csgraph``.
+
+    Parameters
+    ----------
+    F : (m, 3) int array
+    n : int
+        Number of vertices.
+
+    Returns
+    -------
+    fans : (n,) int64 array
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    F = np.asarray(F, dtype=np.int64)
+    m = len(F)
+    corner_v = F.T.ravel()  # corner c = k*m + f sits at vertex F[f, k]
+    corners = np.arange(3 * m)
+    # Each corner touches two edges at its vertex: to the next and to the previous corner's vertex.
+    w_next = np.roll(F, -1, axis=1).T.ravel()
+    w_prev = np.roll(F, -2, axis=1).T.ravel()
+    keys = np.concatenate([corner_v * n + w_next, corner_v * n + w_prev])
+    _, key_id = np.unique(keys, return_inverse=True)
+    n_keys = int(key_id.max()) + 1 if key_id.size else 0
+    graph = sp.coo_matrix(
+        (np.ones(keys.size), (np.tile(corners, 2), 3 * m + key_id.ravel())),
+        shape=(3 * m + n_keys, 3 * m + n_keys),
+    ).tocsr()
+    _, labels = connected_components(graph, directed=False)
+    fan_vertex = np.zeros(labels.max() + 1 if labels.size else 0, dtype=np.int64)
+    fan_vertex[labels[: 3 * m]] = corner_v  # every fan's corners share one vertex
+    return np.bincount(fan_vertex, minlength=n).astype(np.int64)
+
+
+@dataclasses.dataclass(frozen=True)
+class MeshReport:
+    """What :func:`check_mesh` found. ``str(report)`` is a readable summary, ``as_dict()`` is
+    JSON-ready.
+
+    Attributes
+    ----------
+    source : str
+    vertices, faces, edges : int
+        Counts; edges are unique undirected edges.
+    boundary_edges : int
+        Edges used by exactly one face.
+    boundary_loops : int
+        Connected components of the boundary-edge graph (one per hole when the boundary is
+        manifold; two holes touching at a pinched vertex count once).
+    nonmanifold_edges : int
+        Edges used by more than two faces.
+    nonmanifold_vertices : int
+        Pinched vertices, whose incident faces form more than one fan (:func:`vertex_fan_counts`).
+    zero_area_faces : int
+        Faces with ``|e1 × e2| <= 4 ε ℓ_max²`` (ε machine epsilon, ℓ_max the face's longest edge),
+        including faces with a repeated vertex index.
+    sliver_faces : int
+        Faces, not zero-area, whose smallest angle is below ``sliver_angle_deg``.
+    sliver_angle_deg : float
+    duplicate_faces : int
+        Faces with the same vertex set as an earlier face (either orientation).
+    unreferenced_vertices : int
+    components : int
+        Connected components of the edge graph over referenced vertices (faces touching at a
+        single vertex are one component; unreferenced vertices are not counted).
+    euler_characteristic : int
+        V − E + F over referenced vertices.
+    genus : int or None
+        ``(2·components − χ) / 2`` when the mesh is closed, manifold and oriented, else None.
+    watertight : bool
+        Every edge used by exactly two faces.
+    oriented : bool
+        No directed edge appears twice (neighbouring faces wind consistently).
+    bbox_diagonal : float
+        ‖max(V) − min(V)‖ over all vertices.
+    mean_edge_length : float
+        Over unique edges.
+    """
+
+    source: str
+    vertices: int
+    faces: int
+    edges: int
+    boundary_edges: int
+    boundary_loops: int
+    nonmanifold_edges: int
+    nonmanifold_vertices: int
+    zero_area_faces: int
+    sliver_faces: int
+    sliver_angle_deg: float
+    duplicate_faces: int
+    unreferenced_vertices: int
+    components: int
+    euler_characteristic: int
+    genus: int | None
+    watertight: bool
+    oriented: bool
+    bbox_diagonal: float
+    mean_edge_length: float
+
+    @property
+    def manifold(self):
+        """No non-manifold edge and no pinched vertex."""
+        return self.nonmanifold_edges == 0 and self.nonmanifold_vertices == 0
+
+    def as_dict(self):
+        """Plain ``dict`` of builtin types (for ``json.dumps``), with ``manifold`` added."""
+        out = dataclasses.asdict(self)
+        out["manifold"] = self.manifold
+        return out
+
+    def __str__(self):
+        def yes(flag):
+            return "yes" if flag else "no"
+
+        genus = "n/a (needs closed, manifold, oriented)" if self.genus is None else str(self.genus)
+        rows = [
+            f"{self.source}: {self.vertices} vertices, {self.faces} faces, {self.edges} edges",
+            f"  boundary        {self.boundary_edges} edges in {self.boundary_loops} loops",
+            f"  non-manifold    {self.nonmanifold_edges} edges (>2 faces), "
+            f"{self.nonmanifold_vertices} pinched vertices",
+            f"  faces           {self.zero_area_faces} zero-area, {self.sliver_faces} slivers "
+            f"(min angle < {self.sliver_angle_deg:g}°), {self.duplicate_faces} duplicates",
+            f"  vertices        {self.unreferenced_vertices} unreferenced",
+            f"  topology        {self.components} components, Euler characteristic "
+            f"{self.euler_characteristic}, genus {genus}",
+            f"  flags           watertight {yes(self.watertight)}, manifold {yes(self.manifold)}, "
+            f"oriented {yes(self.oriented)}",
+            f"  size            bbox diagonal {self.bbox_diagonal:.6g}, "
+            f"mean edge length {self.mean_edge_length:.6g}",
+        ]
+        return "\n".join(rows)
+
+
+def check_mesh(V, F, source="mesh"):
+    """Count the topological and geometric faults of a triangle mesh.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) int array
+    source : str
+        Name used in the report and in error messages.
+
+    Returns
+    -------
+    MeshReport
+
+    Raises
+    ------
+    MeshError
+        When the arrays fail :func:`validate`.
+    """
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    from meshlap.geometry import bounding_box_diagonal, edge_lengths, face_angles, face_normals
+
+    V, F = validate(V, F, source=source)
+    n, m = len(V), len(F)
+    E, counts = edges(F, return_counts=True)
+
+    B = E[counts == 1]
+    if len(B):
+        bverts, bidx = np.unique(B, return_inverse=True)
+        bidx = bidx.reshape(B.shape)
+        k = len(bverts)
+        bgraph = sp.coo_matrix((np.ones(len(B)), (bidx[:, 0], bidx[:, 1])), shape=(k, k))
+        loops = connected_components(bgraph, directed=False)[0]
+    else:
+        loops = 0
+
+    used = np.zeros(n, dtype=bool)
+    used[F.ravel()] = True
+    adj = sp.coo_matrix((np.ones(len(E)), (E[:, 0], E[:, 1])), shape=(n, n))
+    _, labels = connected_components(adj, directed=False)
+    components = np.unique(labels[used]).size
+
+    lengths = edge_lengths(V, F)
+    cross = np.linalg.norm(face_normals(V, F, normalize=False), axis=1)
+    zero = cross <= 4 * np.finfo(np.float64).eps * lengths.max(axis=1) ** 2
+    min_angle = face_angles(V, F).min(axis=1)
+    sliver = ~zero & (min_angle < np.deg2rad(SLIVER_ANGLE_DEG))
+
+    n_dup = m - _unique_row_count(np.sort(F, axis=1))
+    oriented = _unique_row_count(halfedges(F)) == 3 * m
+
+    nm_edges = int((counts > 2).sum())
+    nm_verts = int((vertex_fan_counts(F, n) > 1).sum())
+    n_boundary = int(len(B))
+    chi = int(used.sum() - len(E) + m)
+    watertight = n_boundary == 0 and nm_edges == 0
+    genus = None
+    if watertight and nm_verts == 0 and oriented:
+        genus = (2 * components - chi) // 2
+
+    P = V[E]
+    mean_edge = float(np.linalg.norm(P[:, 1] - P[:, 0], axis=1).mean())
+    return MeshReport(
+        source=str(source),
+        vertices=int(n),
+        faces=int(m),
+        edges=int(len(E)),
+        boundary_edges=n_boundary,
+        boundary_loops=int(loops),
+        nonmanifold_edges=nm_edges,
+        nonmanifold_vertices=nm_verts,
+        zero_area_faces=int(zero.sum()),
+        sliver_faces=int(sliver.sum()),
+        sliver_angle_deg=float(SLIVER_ANGLE_DEG),
+        duplicate_faces=int(n_dup),
+        unreferenced_vertices=int(n - used.sum()),
+        components=int(components),
+        euler_characteristic=chi,
+        genus=None if genus is None else int(genus),
+        watertight=bool(watertight),
+        oriented=bool(oriented),
+        bbox_diagonal=bounding_box_diagonal(V),
+        mean_edge_length=mean_edge,
+    )

@@ -1,0 +1,617 @@
+"""mesh: topology helpers, validate, load_mesh / save_mesh, check_mesh."""
+
+import dataclasses
+import json
+import os
+import re
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+from meshlap import mesh
+from meshlap.mesh import (
+    MeshError,
+    MeshWarning,
+    check_mesh,
+    edges,
+    load_mesh,
+    save_mesh,
+    validate,
+    vertex_fan_counts,
+)
+
+TET_V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=float)
+TET_F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+
+FAST = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+def write(tmp_path, name, text, mode="w"):
+    p = tmp_path / name
+    if mode == "w":
+        p.write_text(text)
+    else:
+        p.write_bytes(text)
+    return p
+
+
+def hand_parse_obj(text):
+    """Reference OBJ reader for tiny files: positions and 0-based triangle indices."""
+    V, F = [], []
+    for line in text.splitlines():
+        parts = line.split("#")[0].split()
+        if parts and parts[0] == "v":
+            V.append([float(x) for x in parts[1:4]])
+        elif parts and parts[0] == "f":
+            F.append([int(x.split("/")[0]) - 1 for x in parts[1:]])
+    return np.array(V), np.array(F)
+
+
+def torus_grid(nu=8, nv=6, R=2.0, r=0.5):
+    """A closed genus-1 triangulated torus (independent of meshlap.shapes)."""
+    u, v = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
+    a, b = 2 * np.pi * u / nu, 2 * np.pi * v / nv
+    V = np.stack(
+        [(R + r * np.cos(b)) * np.cos(a), (R + r * np.cos(b)) * np.sin(a), r * np.sin(b)], -1
+    ).reshape(-1, 3)
+    idx = np.arange(nu * nv).reshape(nu, nv)
+    p, q = idx, np.roll(idx, -1, axis=0)
+    p1, q1 = np.roll(p, -1, axis=1), np.roll(q, -1, axis=1)
+    F = np.concatenate(
+        [np.stack([p, q, q1], -1).reshape(-1, 3), np.stack([p, q1, p1], -1).reshape(-1, 3)]
+    )
+    return V, F
+
+
+# ---------------------------------------------------------------------------------------------
+# Existing topology helpers (edges was re-implemented with integer keys: same output)
+
+
+def face_arrays(max_vertices, max_faces, min_vertices=1):
+    """(m, 3) int64 arrays of indices below a drawn vertex count (repeats allowed)."""
+    shape = st.tuples(st.integers(1, max_faces), st.just(3))
+    return st.integers(min_vertices, max_vertices).flatmap(
+        lambda n: hnp.arrays(np.int64, shape, elements=st.integers(0, n - 1))
+    )
+
+
+@FAST
+@given(face_arrays(30, 40))
+def test_edges_matches_row_unique_reference(F):
+    H = np.sort(mesh.halfedges(F), axis=1)
+    E_ref, c_ref = np.unique(H, axis=0, return_counts=True)
+    E, c = edges(F, return_counts=True)
+    assert E.dtype == np.int64 and c.dtype == np.int64
+    np.testing.assert_array_equal(E, E_ref)
+    np.testing.assert_array_equal(c, c_ref)
+    np.testing.assert_array_equal(edges(F), E_ref)
+
+
+# ---------------------------------------------------------------------------------------------
+# validate
+
+
+def test_validate_converts_and_keeps_good_arrays():
+    V, F = validate(TET_V.astype(np.float32), TET_F.astype(np.int32))
+    assert V.dtype == np.float64 and V.flags.c_contiguous
+    assert F.dtype == np.int64 and F.flags.c_contiguous
+    V2, F2 = validate(V, F)
+    assert V2 is V and F2 is F, "no copy when already float64/int64 C-contiguous"
+    Vf = np.asfortranarray(TET_V)
+    assert validate(Vf, TET_F)[0].flags.c_contiguous
+    _, Ff = validate(TET_V, TET_F.astype(float))  # integral floats are accepted
+    np.testing.assert_array_equal(Ff, TET_F)
+
+
+@pytest.mark.parametrize(
+    "V, F, fault",
+    [
+        (TET_V[:, :2], TET_F, "vertex array has shape"),
+        (TET_V.ravel(), TET_F, "vertex array has shape"),
+        (TET_V, TET_F[:, :2], "face array has shape"),
+        (TET_V, np.zeros((0, 3), int), "no faces"),
+        (TET_V, [], "no faces"),
+        (np.where(np.eye(4, 3) == 1, np.nan, TET_V), TET_F, "NaN/inf"),
+        (np.where(np.eye(4, 3) == 1, np.inf, TET_V), TET_F, "NaN/inf"),
+        (TET_V, TET_F - 1, "negative face index -1"),
+        (TET_V, TET_F + 1, "face index 4 out of range"),
+        (TET_V, TET_F + 0.5, "not integers"),
+        (TET_V.astype(str), TET_F, "non-numeric"),
+        ([[0, 0, 0], [1, 0]], TET_F, "not rectangular"),
+    ],
+)
+def test_validate_refuses(V, F, fault):
+    with pytest.raises(MeshError, match=re.escape(fault)) as info:
+        validate(V, F, source="thing")
+    msg = str(info.value)
+    assert msg.startswith("thing: ") and "\n" not in msg
+
+
+finite = st.floats(allow_nan=False, allow_infinity=False, width=64)
+
+
+@st.composite
+def valid_meshes(draw, max_vertices=25, max_faces=30):
+    n = draw(st.integers(3, max_vertices))
+    V = draw(hnp.arrays(np.float64, (n, 3), elements=finite))
+    F = draw(
+        hnp.arrays(np.int64, (draw(st.integers(1, max_faces)), 3), elements=st.integers(0, n - 1))
+    )
+    return V, F
+
+
+@FAST
+@given(
+    valid_meshes(),
+    st.sampled_from(["nan", "inf", "big", "neg", "shape_v", "shape_f", "empty", "float_index"]),
+    st.data(),
+)
+def test_validate_corruptions_always_mesherror(mesh_, how, data):
+    V, F = mesh_[0].copy(), mesh_[1].copy()
+    i = data.draw(st.integers(0, len(V) - 1))
+    j = data.draw(st.integers(0, len(F) - 1))
+    if how == "nan":
+        V[i, data.draw(st.integers(0, 2))] = np.nan
+    elif how == "inf":
+        V[i, 0] = -np.inf
+    elif how == "big":
+        F[j, 1] = len(V) + data.draw(st.integers(0, 10**12))
+    elif how == "neg":
+        F[j, 2] = -data.draw(st.integers(1, 10**12))
+    elif how == "shape_v":
+        V = V[:, : data.draw(st.integers(0, 2))]
+    elif how == "shape_f":
+        F = np.concatenate([F, F[:, :1]], axis=1)
+    elif how == "empty":
+        F = F[:0]
+    elif how == "float_index":
+        F = F.astype(float)
+        F[j, 0] += 0.25
+    with pytest.raises(MeshError):
+        validate(V, F)
+
+
+# ---------------------------------------------------------------------------------------------
+# load_mesh
+
+TINY_OBJ = """# a tiny OBJ with everything trimesh likes to reorder
+mtllib missing.mtl
+o first
+v 0.5 0 0
+v 1 0 0
+  v 0 1 0
+v\t1 1 0
+v 9 9 9
+v 0.25 0.25 0.125
+vt 0 0
+vt 1 0
+vt 0 1
+vn 0 0 1
+usemtl red
+f 4/1/1 2/2/1 3/3/1
+g second
+usemtl blue
+f 1//1 2//1 3//1 # trailing comment
+s 1
+f 3/2 2/1 6/3
+"""
+
+
+def test_obj_matches_hand_parse_vertex_order_kept(tmp_path):
+    p = write(tmp_path, "tiny.obj", TINY_OBJ)
+    V, F = load_mesh(p)
+    V_ref, F_ref = hand_parse_obj(TINY_OBJ)
+    assert V.dtype == np.float64 and V.flags.c_contiguous and F.dtype == np.int64
+    np.testing.assert_array_equal(V, V_ref)  # includes unreferenced vertex 4 (9, 9, 9)
+    np.testing.assert_array_equal(F, F_ref)
+
+
+def test_trimesh_alone_would_reorder_this_obj(tmp_path):
+    """Why load_mesh pre-processes OBJ: trimesh 5.2.4 alone fails on it or reads other vertices
+    (indented/tab lines dropped, trailing comments refused, vertices split per material). If
+    this starts failing, trimesh improved and the pre-processing may be simplified."""
+    import trimesh
+
+    p = write(tmp_path, "tiny.obj", TINY_OBJ.replace(" # trailing comment", ""))
+    V_ref, _ = hand_parse_obj(TINY_OBJ)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        try:
+            loaded = trimesh.load(p, process=False, maintain_order=True)
+        except Exception:  # noqa: BLE001 - failing outright also shows the point
+            loaded = None
+    if loaded is not None:
+        scene = isinstance(loaded, trimesh.Scene)
+        geoms = list(loaded.geometry.values()) if scene else [loaded]
+        assert len(geoms) != 1 or not np.array_equal(geoms[0].vertices, V_ref)
+    with pytest.raises(ValueError):  # the trailing comment
+        trimesh.load(
+            write(tmp_path, "c.obj", GOOD.replace("f 1 2 3", "f 1 2 3 # c")),
+            process=False,
+            maintain_order=True,
+        )
+
+
+def test_obj_relative_indices(tmp_path):
+    p = write(tmp_path, "rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf -4 -3 -2\nf 2 4 -2\n")
+    _, F = load_mesh(p)
+    np.testing.assert_array_equal(F, [[0, 1, 2], [1, 3, 2]])
+
+
+def test_polygons_triangulated_with_one_warning(tmp_path):
+    text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\nf 2 5 3\n"
+    p = write(tmp_path, "quads.obj", text)
+    with pytest.warns(MeshWarning, match="2 polygon faces") as record:
+        V, F = load_mesh(p)
+    assert len([w for w in record if issubclass(w.category, MeshWarning)]) == 1
+    assert F.shape == (5, 3)
+    # the fan triangulation covers the quads' area exactly: 1 + 1 + 0.5
+    from meshlap.geometry import face_areas
+
+    assert face_areas(V, F).sum() == pytest.approx(2.5)
+
+
+def test_triangles_give_no_warning(tmp_path):
+    p = write(tmp_path, "t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        load_mesh(p)
+
+
+PLY = """ply
+format ascii 1.0
+element vertex 5
+property float x
+property float y
+property float z
+element face {nf}
+property list uchar int vertex_indices
+end_header
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+2 0 0
+{faces}"""
+
+
+def test_ply_and_off(tmp_path):
+    p = write(tmp_path, "a.ply", PLY.format(nf=2, faces="3 0 1 2\n3 1 4 2\n"))
+    V, F = load_mesh(p)
+    assert V.shape == (5, 3) and V[3].tolist() == [0, 1, 0]  # unreferenced vertex 3 kept
+    np.testing.assert_array_equal(F, [[0, 1, 2], [1, 4, 2]])
+    p = write(tmp_path, "q.ply", PLY.format(nf=2, faces="4 0 1 2 3\n3 1 4 2\n"))
+    with pytest.warns(MeshWarning, match="triangulated"):
+        assert load_mesh(p)[1].shape == (3, 3)
+    p = write(
+        tmp_path, "a.off", "OFF\n# comment\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n"
+    )
+    V, F = load_mesh(p)
+    np.testing.assert_array_equal(F, [[0, 1, 2], [0, 2, 3]])
+    p = write(tmp_path, "q.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
+    with pytest.warns(MeshWarning):
+        assert load_mesh(p)[1].shape == (2, 3)
+
+
+STL_FACET = "facet normal 0 0 1\nouter loop\nvertex {}\nvertex {}\nvertex {}\nendloop\nendfacet\n"
+
+
+def test_stl_shared_corners_merged_and_solids_concatenated(tmp_path):
+    square = STL_FACET.format("0 0 0", "1 0 0", "0 1 0") + STL_FACET.format(
+        "1 0 0", "1 1 0", "0 1 0"
+    )
+    p = write(tmp_path, "sq.stl", f"solid a\n{square}endsolid a\n")
+    V, F = load_mesh(p)
+    assert V.shape == (4, 3) and F.shape == (2, 3)
+    assert check_mesh(V, F).boundary_edges == 4  # connectivity recovered: one shared edge
+    lifted = STL_FACET.format("0 0 5", "1 0 5", "0 1 5")
+    p = write(tmp_path, "two.stl", f"solid a\n{square}endsolid a\nsolid b\n{lifted}endsolid b\n")
+    V, F = load_mesh(p)
+    assert V.shape == (7, 3) and F.shape == (3, 3)
+    assert check_mesh(V, F).components == 2
+
+
+GOOD = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+
+
+@pytest.mark.parametrize(
+    "name, content, fault",
+    [
+        ("empty.obj", "", "empty file"),
+        ("blank.obj", "\n\n  \n", "empty file"),
+        ("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces"),
+        ("words.obj", "hello world\nthis is not a mesh\n", "no faces"),
+        ("binary.obj", b"\x00\xff\xfe\x01garbage\x00", "no faces"),
+        ("garbled.obj", "v 0 0 zz\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "cannot parse OBJ"),
+        ("nan.obj", GOOD.replace("v 1 0 0", "v nan 0 0"), "NaN/inf"),
+        ("inf.obj", GOOD.replace("v 1 0 0", "v 1 -inf 0"), "NaN/inf"),
+        ("oob.obj", GOOD.replace("f 1 2 3", "f 1 2 4"), "face index 4 out of range"),
+        ("zero.obj", GOOD.replace("f 1 2 3", "f 0 1 2"), "face index 0"),
+        ("neg.obj", GOOD.replace("f 1 2 3", "f -4 -2 -1"), "relative face index -4"),
+        ("line.obj", GOOD.replace("f 1 2 3", "f 1 2"), "fewer than 3|need 3"),
+        ("float.obj", GOOD.replace("f 1 2 3", "f 1.5 2 3"), "malformed face"),
+        ("flat.obj", "v 0 0\nv 1 0\nv 0 1\nf 1 2 3\n", "3 coordinates"),
+        ("late.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 1 1 1\n", "relative"),
+        ("oob.ply", PLY.format(nf=1, faces="3 0 1 7\n"), "face index 7 out of range"),
+        ("neg.ply", PLY.format(nf=1, faces="3 0 1 -1\n"), "negative face index"),
+        ("cut.ply", PLY.format(nf=2, faces="3 0 1 2\n3 1\n"), "2 triangles but 1 were read"),
+        ("junk.ply", "ply\nthis is junk\n", "cannot parse PLY"),
+        ("junk.off", "OFF\nfoo bar\n", "cannot parse OFF"),
+        ("oob.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n", "OFF"),
+        ("junk.stl", b"\x00\x01garbage", "no faces"),
+        ("mesh.xyz", GOOD, "unsupported file type '.xyz'"),
+        ("noext", GOOD, "unsupported file type"),
+    ],
+)
+def test_load_errors_are_one_line_mesherrors(tmp_path, name, content, fault):
+    p = write(tmp_path, name, content, mode="w" if isinstance(content, str) else "b")
+    with pytest.raises(MeshError, match=fault) as info:
+        load_mesh(p)
+    msg = str(info.value)
+    assert msg.startswith(f"{p}: ") and "\n" not in msg
+    assert info.value.__cause__ is None or isinstance(info.value.__cause__, MeshError)
+    exc = info.value
+    assert exc.__context__ is None or exc.__suppress_context__, "no chained trimesh traceback"
+
+
+def test_missing_and_directory(tmp_path):
+    with pytest.raises(MeshError, match="no such file"):
+        load_mesh(tmp_path / "nope.obj")
+    d = tmp_path / "d.obj"
+    d.mkdir()
+    with pytest.raises(MeshError, match="is a directory"):
+        load_mesh(d)
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root reads files regardless of permissions")
+def test_unreadable(tmp_path):  # pragma: no cover - this machine runs as root
+    p = write(tmp_path, "locked.obj", GOOD)
+    p.chmod(0)
+    with pytest.raises(MeshError, match="cannot read"):
+        load_mesh(p)
+
+
+def obj_text(V, F):
+    return "".join(f"v {x!r} {y!r} {z!r}\n" for x, y, z in V.tolist()) + "".join(
+        f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in F.tolist()
+    )
+
+
+@FAST
+@given(
+    valid_meshes(max_vertices=12, max_faces=12),
+    st.sampled_from(["nan", "inf", "big", "zero", "neg", "short", "flat", "empty", "junk"]),
+    st.data(),
+)
+def test_file_corruptions_always_mesherror(tmp_path_factory, mesh_, how, data):
+    V, F = mesh_
+    lines = obj_text(V, F).splitlines()
+    vi = data.draw(st.integers(0, len(V) - 1))
+    fi = len(V) + data.draw(st.integers(0, len(F) - 1))
+    if how == "nan":
+        lines[vi] = "v 0 nan 0"
+    elif how == "inf":
+        lines[vi] = "v inf 0 0"
+    elif how == "big":
+        lines[fi] = f"f 1 2 {len(V) + data.draw(st.integers(1, 10**6))}"
+    elif how == "zero":
+        lines[fi] = "f 0 1 2"
+    elif how == "neg":
+        lines[fi] = f"f 1 2 -{len(V) + data.draw(st.integers(1, 10**6))}"
+    elif how == "short":
+        lines[fi] = "f 1 2"
+    elif how == "flat":
+        lines[vi] = "v 1 2"
+    elif how == "empty":
+        lines = lines[: len(V)]
+    elif how == "junk":
+        lines[data.draw(st.integers(0, len(lines) - 1))] = data.draw(
+            st.sampled_from(["v 1 2 x", "f a b c", "v 1e999999 0 0", "f 1/2/3/4/ 2 3 x"])
+        )
+    p = tmp_path_factory.mktemp("c") / "c.obj"
+    p.write_text("\n".join(lines) + "\n")
+    try:
+        load_mesh(p)
+    except MeshError as exc:
+        assert "\n" not in str(exc)
+    else:  # only a corruption that leaves a valid mesh may load: 'flat' on a later line is not
+        pytest.fail(f"{how}: corrupted file loaded without MeshError")
+
+
+# ---------------------------------------------------------------------------------------------
+# save_mesh
+
+
+@settings(
+    max_examples=80,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+)
+@given(valid_meshes())
+def test_save_load_round_trip_bit_exact(tmp_path, mesh_):
+    V, F = mesh_
+    p = tmp_path / "rt.obj"
+    save_mesh(p, V, F)
+    V2, F2 = load_mesh(p)
+    assert V2.shape == V.shape
+    np.testing.assert_array_equal(V2.view(np.uint64), V.view(np.uint64))  # also -0.0 vs 0.0
+    np.testing.assert_array_equal(F2, F)
+    assert [x.name for x in tmp_path.iterdir()] == ["rt.obj"], "no temporary file left"
+
+
+def test_save_is_atomic_on_failure(tmp_path, monkeypatch):
+    p = tmp_path / "m.obj"
+    save_mesh(p, TET_V, TET_F)
+    before = p.read_bytes()
+
+    def boom(fd):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(os, "fsync", boom)
+    with pytest.raises(MeshError, match="cannot write.*No space left"):
+        save_mesh(p, TET_V * 2, TET_F)
+    assert p.read_bytes() == before
+    assert [x.name for x in tmp_path.iterdir()] == ["m.obj"]
+
+
+def test_save_refuses(tmp_path):
+    with pytest.raises(MeshError, match="OBJ only"):
+        save_mesh(tmp_path / "m.ply", TET_V, TET_F)
+    with pytest.raises(MeshError, match="cannot write"):
+        save_mesh(tmp_path / "no" / "such" / "m.obj", TET_V, TET_F)
+    with pytest.raises(MeshError, match="NaN"):
+        save_mesh(tmp_path / "m.obj", TET_V * np.nan, TET_F)
+    assert not list(tmp_path.iterdir())
+
+
+# ---------------------------------------------------------------------------------------------
+# check_mesh: analytic cases
+
+
+def test_tetrahedron_report():
+    r = check_mesh(TET_V, TET_F)
+    assert (r.vertices, r.faces, r.edges) == (4, 4, 6)
+    assert r.boundary_edges == r.boundary_loops == 0
+    assert r.euler_characteristic == 2 and r.genus == 0 and r.components == 1
+    assert r.watertight and r.manifold and r.oriented
+    assert r.zero_area_faces == r.sliver_faces == r.duplicate_faces == 0
+    assert r.bbox_diagonal == pytest.approx(np.sqrt(3))
+    assert r.mean_edge_length == pytest.approx((3 + 3 * np.sqrt(2)) / 6)
+    d = r.as_dict()
+    assert json.loads(json.dumps(d)) == d and d["manifold"] is True
+    text = str(r)
+    assert text.count("\n") >= 5 and "4 vertices" in text and "genus 0" in text
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        r.faces = 5
+
+
+def test_torus_genus_one():
+    V, F = torus_grid()
+    r = check_mesh(V, F)
+    assert r.euler_characteristic == 0 and r.genus == 1 and r.watertight and r.manifold
+
+
+def test_two_tetrahedra_sharing_a_vertex_pinched():
+    V = np.concatenate([TET_V, TET_V[1:] * -1.0])  # second tet reflected through vertex 0
+    F = np.concatenate([TET_F, np.where(TET_F == 0, 0, TET_F + 3)[:, ::-1]])
+    r = check_mesh(V, F)
+    assert r.nonmanifold_vertices == 1 and r.nonmanifold_edges == 0
+    assert r.watertight and not r.manifold and r.genus is None
+    assert r.euler_characteristic == 3 and r.components == 1
+    assert vertex_fan_counts(F, len(V)).tolist() == [2, 1, 1, 1, 1, 1, 1]
+
+
+def test_boundaries_holes_and_nonmanifold_edge():
+    tri = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float)
+    r = check_mesh(tri, [[0, 1, 2]])
+    assert (r.boundary_edges, r.boundary_loops, r.euler_characteristic) == (3, 1, 1)
+    assert r.mean_edge_length == pytest.approx((2 + np.sqrt(2)) / 3)
+    # an open cylinder: two boundary loops
+    V, F = torus_grid(nu=8, nv=6)
+    keep = ~np.isin(F, np.arange(6)).any(axis=1)  # cut the ring u == 0 out
+    r = check_mesh(V, F[keep])
+    assert r.boundary_loops == 2 and r.unreferenced_vertices == 6 and r.genus is None
+    # three triangles on one edge
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1]], float)
+    r = check_mesh(V, [[0, 1, 2], [1, 0, 3], [0, 1, 4]])
+    assert r.nonmanifold_edges == 1 and not r.watertight and not r.manifold
+
+
+def test_degenerate_sliver_duplicate_faces():
+    V = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0], [0.5, 0.004, 0]], float)
+    F = np.array(
+        [
+            [0, 1, 3],  # fine
+            [0, 2, 1],  # collinear: zero area
+            [0, 0, 3],  # repeated index: zero area
+            [0, 1, 4],  # min angle ≈ 0.46°: sliver
+            [3, 1, 0],  # same vertex set as face 0, reversed
+            [0, 1, 3],  # exact duplicate of face 0
+        ]
+    )
+    r = check_mesh(V, F)
+    assert r.zero_area_faces == 2 and r.sliver_faces == 1 and r.duplicate_faces == 2
+    assert not r.oriented
+
+
+def fan_counts_reference(F, n):
+    """Per-vertex union-find over incident faces that share an edge at that vertex."""
+    out = np.zeros(n, dtype=np.int64)
+    for v in range(n):
+        faces = [f for f in range(len(F)) if v in F[f]]
+        parent = {f: f for f in faces}
+
+        def find(x, parent=parent):
+            while parent[x] != x:
+                x = parent[x]
+            return x
+
+        for a in faces:
+            for b in faces:
+                shared = set(F[a]) & set(F[b]) - {v}
+                if a != b and shared:
+                    parent[find(a)] = find(b)
+        out[v] = len({find(f) for f in faces})
+    return out
+
+
+@FAST
+@given(face_arrays(9, 14, min_vertices=3))
+def test_vertex_fans_match_reference(F):
+    F = F[(F[:, 0] != F[:, 1]) & (F[:, 1] != F[:, 2]) & (F[:, 0] != F[:, 2])]
+    if len(F) == 0:
+        return
+    n = int(F.max()) + 1
+    np.testing.assert_array_equal(vertex_fan_counts(F, n), fan_counts_reference(F, n))
+
+
+# ---------------------------------------------------------------------------------------------
+# The shared course meshes against SOURCES.md
+
+
+def _sources_table():
+    folder = os.environ.get("MESHLAP_MESH_DIR")
+    if not folder or not (Path(folder) / "SOURCES.md").is_file():
+        pytest.skip("MESHLAP_MESH_DIR with SOURCES.md not available")
+    rows = []
+    for line in (Path(folder) / "SOURCES.md").read_text().splitlines():
+        if line.startswith("| `"):
+            c = [x.strip().strip("`") for x in line.strip("|").split("|")]
+            rows.append(c)
+    assert len(rows) == 13
+    return Path(folder), rows
+
+
+def test_shared_meshes_match_sources_table():
+    folder, rows = _sources_table()
+    for file, *_, nv, nf, wt, be, chi, diag, _nbytes, _sha in rows:
+        V, F = load_mesh(folder / file)
+        r = check_mesh(V, F, source=file)
+        assert (r.vertices, r.faces) == (int(nv), int(nf)), file
+        assert r.boundary_edges == int(be), file
+        assert r.euler_characteristic == int(chi), file
+        assert r.watertight == (wt == "yes"), file
+        # as precise as the table prints it: half a unit in the last digit shown
+        decimals = len(diag.split(".")[1]) if "." in diag else 0
+        assert abs(r.bbox_diagonal - float(diag)) <= 0.5 * 10.0**-decimals, file
+        assert r.nonmanifold_vertices == (1 if file == "camel.obj" else 0), file
+        assert r.nonmanifold_edges == 0 and r.unreferenced_vertices == 0, file
+        assert r.components == 1 and r.oriented, file
+        if file == "dragon_substitute.obj":
+            assert r.genus == 1
+        if wt == "no":
+            assert r.boundary_loops >= 1 and r.genus is None
+
+
+def test_shared_small_meshes_match_hand_parse():
+    folder, _ = _sources_table()
+    for file in ["cube.obj", "curvatures/plane.obj", "cow_small_manifold2.obj"]:
+        text = (folder / file).read_text()
+        V, F = load_mesh(folder / file)
+        V_ref, F_ref = hand_parse_obj(text)
+        np.testing.assert_array_equal(V, V_ref)
+        np.testing.assert_array_equal(F, F_ref)
