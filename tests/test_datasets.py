@@ -100,6 +100,8 @@ def test_load_files_and_procedural(env):
     assert len(F) == 80
     with pytest.raises(MeshError, match="procedural shapes only"):
         datasets.load("bunny", subdivisions=1)
+    with pytest.raises(MeshError, match="procedural:torus: .*wobble"):
+        datasets.load("torus", wobble=3)
 
 
 def test_unknown_names_suggest_close_matches(env):

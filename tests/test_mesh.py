@@ -120,7 +120,10 @@ def test_validate_converts_and_keeps_good_arrays():
         (TET_V, TET_F - 1, "negative face index -1"),
         (TET_V, TET_F + 1, "face index 4 out of range"),
         (TET_V, TET_F + 0.5, "not integers"),
-        (TET_V.astype(str), TET_F, "non-numeric"),
+        (TET_V.astype(str), TET_F, "expected real numbers"),
+        (TET_V, TET_F.astype(bool), "expected integers"),
+        (TET_V, TET_F * 1e30, "out of range"),
+        (TET_V, np.array([[0, 1, 2**64 - 1]], dtype=np.uint64), "out of range"),
         ([[0, 0, 0], [1, 0]], TET_F, "not rectangular"),
     ],
 )

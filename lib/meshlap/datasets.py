@@ -261,7 +261,10 @@ def load(name, download=False, **params):
             return load_mesh(fetch(name))
         raise
     if label == "procedural":
-        V, F = _procedural().procedural(value, **params)
+        try:
+            V, F = _procedural().procedural(value, **params)
+        except TypeError as exc:  # an unknown keyword for that builder
+            raise MeshError(f"{PROCEDURAL_PREFIX}{value}: {' '.join(str(exc).split())}") from None
         return validate(V, F, source=PROCEDURAL_PREFIX + value)
     if params:
         raise MeshError(f"{name}: parameters {sorted(params)} apply to procedural shapes only")

@@ -177,10 +177,10 @@ def validate(V, F, source="mesh"):
         F = np.asarray(F)
     except (ValueError, TypeError) as exc:  # ragged nested lists
         raise MeshError(f"{source}: arrays are not rectangular ({_one_line(exc)})") from None
-    if V.dtype.kind not in "biuf":
-        raise MeshError(f"{source}: vertex array has non-numeric dtype {V.dtype}")
-    if F.dtype.kind not in "biuf":
-        raise MeshError(f"{source}: face array has non-numeric dtype {F.dtype}")
+    if V.dtype.kind not in "iuf":
+        raise MeshError(f"{source}: vertex array has dtype {V.dtype}, expected real numbers")
+    if F.dtype.kind not in "iuf":
+        raise MeshError(f"{source}: face array has dtype {F.dtype}, expected integers")
     if F.size == 0:
         raise MeshError(f"{source}: no faces")
     if V.ndim != 2 or V.shape[1] != 3:
@@ -198,6 +198,8 @@ def validate(V, F, source="mesh"):
     if F.dtype.kind == "f":
         if not np.isfinite(F).all() or (F != np.round(F)).any():
             raise MeshError(f"{source}: face indices are not integers")
+        if np.abs(F).max() >= 2.0**62:  # would not survive the cast to int64
+            raise MeshError(f"{source}: face index {F.flat[np.abs(F).argmax()]:g} out of range")
     elif F.dtype.kind == "u" and F.size and F.max() > np.iinfo(np.int64).max:
         raise MeshError(f"{source}: face index {F.max()} out of range ({len(V)} vertices)")
     F = np.ascontiguousarray(F, dtype=np.int64)
