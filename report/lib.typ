@@ -12,8 +12,9 @@
 // A figure made by a notebook, with the notebook named in the caption.
 #let nbfig(nb, file, caption, width: 100%, label: none) = [
   #figure(
+    placement: auto,
     image(figdir + "/" + nb + "/" + file, width: width),
-    caption: [#caption #text(fill: luma(90))[(Made by `notebooks/#(nb).py`; file `#file`.)]],
+    caption: [#caption #text(fill: luma(90))[(Made by #raw("notebooks/" + nb + ".py").)]],
   ) #label
 ]
 
@@ -21,10 +22,11 @@
 #let by-name(rows, name) = rows.find(r => r.name == name)
 
 // A compact table style.
-#let tbl(columns, header, ..cells) = table(
+// Numbers right-aligned by default; pass align: left for tables of words.
+#let tbl(columns, header, align: auto, ..cells) = table(
   columns: columns,
   stroke: none,
-  align: (x, y) => if x == 0 { left } else { right },
+  align: if align == auto { (x, y) => if x == 0 { left } else { right } } else { align },
   table.hline(),
   table.header(..header.map(h => text(weight: "bold", h))),
   table.hline(stroke: 0.5pt),

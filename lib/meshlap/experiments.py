@@ -36,7 +36,8 @@ def load_meshes(names):
     """
     out = []
     for name in names:
-        V, F = datasets.load(name)
+        # A course mesh missing locally is fetched from the manifest (sha256-checked, cached).
+        V, F = datasets.load(name, download=True)
         src = datasets.path(name)
         rec = results.mesh_record(
             name, V, F, source=str(src.name) if src is not None else "procedural",
@@ -103,7 +104,7 @@ def clip_range(values, percentile=98.0, symmetric=False):
 
 def field_figure(meshes, fields, path, *, views=("front",), label, cmap="viridis",
                  percentile=98.0, symmetric=False, ncols=4, size=(520, 520), suptitle=None,
-                 clips=None):
+                 clips=None, fontsize=16):
     """A grid of meshes coloured by a scalar field, each clipped to its own percentile range.
 
     Parameters
@@ -137,8 +138,11 @@ def field_figure(meshes, fields, path, *, views=("front",), label, cmap="viridis
             suffix = f" ({view})" if len(views) > 1 else ""
             titles.append(f"{m.name}{suffix}\n[{results.format_number(lo)}, "
                           f"{results.format_number(hi)}]")
+    if len({tuple(c) for c in clips}) == 1:  # one range for every panel: print its numbers
+        colorbar = dict(cmap=cmap, clip=tuple(clips[0]), label=label)
+    else:
+        colorbar = dict(cmap=cmap, clip=(0.0, 1.0), label=label, ticks=[0.0, 1.0],
+                        ticklabels=["low", "high"])
     render.panel(images, ncols=min(ncols, len(images)), titles=titles, suptitle=suptitle,
-                 colorbar=dict(cmap=cmap, clip=(0.0, 1.0), label=label,
-                               ticks=[0.0, 1.0], ticklabels=["low", "high"]),
-                 path=path)
+                 colorbar=colorbar, path=path, fontsize=fontsize)
     return ranges

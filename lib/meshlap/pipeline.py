@@ -1,12 +1,13 @@
 """Run the report's notebooks headless and build the PDF (what ``make report`` calls).
 
 ``python -m meshlap.pipeline run notebooks/01_uniform.py --figures figures --build build``
-    converts the jupytext percent-format notebook to ``build/notebooks/01_uniform.ipynb``, executes it
-    with papermill (parameters ``out_dir`` and ``quick`` injected after its ``parameters`` cell),
-    and exports the executed notebook to self-contained HTML. The notebook writes into a fresh
-    temporary folder that replaces ``figures/01_uniform`` only when every cell succeeded, so a
-    failed run never leaves half-written outputs looking fresh. A failing cell ends the run with
-    exit status 1 and one line naming the notebook, the cell and the error.
+    converts the jupytext percent-format notebook to ``build/notebooks/01_uniform.ipynb``,
+    executes it with papermill (parameters ``out_dir`` and ``quick`` injected after its
+    ``parameters`` cell), and exports the executed notebook to self-contained HTML. The
+    notebook writes into a fresh temporary folder that replaces ``figures/01_uniform`` only
+    when every cell succeeded, so a failed run never leaves half-written outputs looking fresh.
+    A failing cell ends the run with exit status 1 and one line naming the notebook, the cell
+    and the error.
 
 ``python -m meshlap.pipeline report --figures figures --out report/report.pdf``
     compiles ``report/report.typ`` with the Typst wheel (offline, bundled fonts), the figure folder
@@ -36,7 +37,8 @@ def _convert(src: Path, ipynb: Path):
 
     nb = jupytext.read(src)
     # papermill refuses a notebook without a kernelspec; the kernel is this interpreter's.
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
     if not any("parameters" in c.metadata.get("tags", []) for c in nb.cells):
         raise PipelineError(f"{src}: no cell tagged 'parameters'")
     ipynb.parent.mkdir(parents=True, exist_ok=True)
@@ -50,7 +52,8 @@ def _failing_cell(executed: Path):
     nb = nbformat.read(executed, as_version=4)
     code_index = 0
     for cell in nb.cells:
-        if cell.cell_type != "code":
+        # papermill's injected-parameters cell is not in the source file: don't count it
+        if cell.cell_type != "code" or "injected-parameters" in cell.metadata.get("tags", []):
             continue
         code_index += 1
         for out in cell.get("outputs", []):
@@ -134,6 +137,8 @@ def run_notebook(src, figures, build, quick=False, parameters=None):
         # A wrong working directory can make papermill "succeed" while writing nothing.
         if not (work / "results.json").is_file():
             raise PipelineError(f"{src.name}: ran, but wrote no results.json into its out_dir")
+        for f in work.rglob("*"):  # atomic writers use mkstemp (0600); outputs are for everyone
+            f.chmod(0o755 if f.is_dir() else 0o644)
         old = None
         if final.exists():
             old = figures / f".{stem}.old"
@@ -180,7 +185,8 @@ def build_report(figures, out, source=None):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(prog="python -m meshlap.pipeline", description=__doc__.split("\n")[0])
+    p = argparse.ArgumentParser(prog="python -m meshlap.pipeline",
+                                description=__doc__.split("\n")[0])
     sub = p.add_subparsers(dest="cmd", required=True)
     r = sub.add_parser("run", help="execute one notebook headless")
     r.add_argument("notebook")

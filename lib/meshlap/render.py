@@ -696,7 +696,8 @@ def panel(
         One per item, above it.
     suptitle : str, optional
     colorbar : dict, optional
-        ``dict(cmap="viridis", clip=(lo, hi), label="H", extend="neither", ticks=None)``: a
+        ``dict(cmap="viridis", clip=(lo, hi), label="H", extend="neither", ticks=None,
+        ticklabels=None)`` (``ticklabels`` replaces the numbers, e.g. ``["low", "high"]``): a
         vertical colour bar on the right whose ends are ``lo`` and ``hi`` (the clipped range the
         images were coloured with). ``extend="both"`` draws pointed ends to say values beyond
         were clipped. ``ticks`` default to five evenly spaced values from lo to hi.
@@ -730,7 +731,9 @@ def panel(
     cw, ch = (int(s) for s in size)
 
     pt = dpi / 72.0  # pixels per point
-    title_px = math.ceil(2.0 * fontsize * pt) if titles is not None else 0
+    # Room for the tallest title: 1.25 line heights a line, plus some air.
+    lines = max((str(t).count("\n") + 1 for t in titles if t), default=1) if titles else 1
+    title_px = math.ceil((1.25 * lines + 0.75) * fontsize * pt) if titles is not None else 0
     sup_px = math.ceil(2.4 * fontsize * pt) if suptitle else 0
     margin = math.ceil(6 * pt)
     grid_w, grid_h = ncols * cw, nrows * (ch + title_px)
@@ -774,7 +777,10 @@ def panel(
         mappable = ScalarMappable(Normalize(lo, hi), _cmap(cb.get("cmap", "viridis")))
         bar = fig.colorbar(mappable, cax=cax, extend=cb.get("extend", "neither"), ticks=ticks)
         bar.ax.tick_params(labelsize=0.9 * fontsize)
-        bar.ax.yaxis.set_major_formatter(_tick_formatter(ticks))
+        if cb.get("ticklabels") is not None:  # e.g. ["low", "high"] for per-panel ranges
+            bar.ax.set_yticklabels(list(cb["ticklabels"]))
+        else:
+            bar.ax.yaxis.set_major_formatter(_tick_formatter(ticks))
         if cb.get("label"):
             bar.set_label(cb["label"], fontsize=fontsize)
 

@@ -1,6 +1,6 @@
 #import "../lib.typ": *
 
-= Introduction
+#heading(numbering: none)[Introduction]
 
 This report studies two discrete Laplacians on triangle meshes — the uniform ("umbrella") graph
 Laplacian and the cotangent Laplace–Beltrami operator — and what they say about the curvature of
@@ -24,7 +24,7 @@ operator, so that $L x = -2 H bold(n)$ for the vertex positions $x$ and the outw
 $bold(n)$. @tab-conventions compares this with three common libraries.
 
 #figure(
-  tbl((auto, auto, auto, auto),
+  tbl((auto, auto, auto, auto), align: left,
     ([library], [matrix], [sign], [curvature]),
     [meshlap], [$C$, $M$ (Voronoi or barycentric)], [$C$ NSD, $C_(i i) < 0$], [pointwise ($M^(-1)$ applied)],
     [libigl `cotmatrix`, `massmatrix`], [$C$, $M$], [same as meshlap], [`gaussian_curvature` integrated],

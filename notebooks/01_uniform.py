@@ -1,0 +1,150 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # 1 · The uniform (umbrella) Laplacian
+#
+# The uniform Laplacian $L_u = D^{-1}A - I$ averages the one-ring: $(L_u x)_i$ is the vector from
+# vertex $i$ to the centroid of its neighbours. Its half-norm $\tfrac12\|L_u x\|$ is the
+# coursework's "uniform mean curvature". The Gaussian curvature is the angle defect over the
+# barycentric vertex area, $K_i = (2\pi - \sum_j \theta_j)/A_i$.
+
+# %% tags=["parameters"]
+quick = False
+out_dir = "../figures/01_uniform"
+meshes = ["bumpy-cube-small", "bumpy-cube", "bunny", "camel", "cow_manifold2",
+          "cow_small_manifold2", "cube", "dragon_substitute"]
+quick_meshes = ["procedural:bumpy-cube", "procedural:torus", "procedural:ellipsoid", "procedural:sphere"]
+views = ["front", "iso"]
+percentile = 98.0
+percentile_K = 95.0
+uv_sphere = {"radius": 1.0, "count": [48, 24]}
+
+# %%
+import numpy as np
+from meshlap import curvature, experiments, geometry, mesh, results, shapes
+
+if quick:
+    meshes = quick_meshes
+data = experiments.load_meshes(meshes)
+[(m.name, len(m.V), len(m.F)) for m in data]
+
+# %% [markdown]
+# ## Uniform mean curvature and Gaussian curvature on every mesh
+
+# %%
+H_u = [curvature.mean_curvature(m.V, m.F, laplacian="uniform") for m in data]
+K = [curvature.gaussian_curvature(m.V, m.F, area="barycentric") for m in data]
+ranges_H = experiments.field_figure(data, H_u, f"{out_dir}/uniform_mean_curvature.png",
+                                    views=views, label="uniform ½‖L_u x‖ (per-mesh range)",
+                                    percentile=percentile)
+ranges_K = experiments.field_figure(data, K, f"{out_dir}/gaussian_curvature.png",
+                                    views=views, label="K (per-mesh symmetric range)",
+                                    cmap="coolwarm", percentile=percentile_K, symmetric=True)
+
+# %% [markdown]
+# ## Gauss–Bonnet: the angle defects add up to $2\pi\chi$
+# The defect is $2\pi-\sum\theta$ at interior vertices and $\pi-\sum\theta$ on the boundary.
+
+# %%
+table = []
+for m in data:
+    defect = curvature.angle_defect(m.V, m.F)
+    chi = mesh.euler_characteristic(m.V, m.F)
+    report = mesh.check_mesh(m.V, m.F)
+    table.append({
+        "name": m.name, "vertices": len(m.V), "faces": len(m.F), "chi": chi,
+        "boundary_edges": report.boundary_edges,
+        "bbox_diagonal": geometry.bounding_box_diagonal(m.V),
+        "total_defect_over_2pi": float(defect.sum() / (2 * np.pi)),
+        "gauss_bonnet_error": float(abs(defect.sum() - 2 * np.pi * chi)),
+    })
+table
+
+# %% [markdown]
+# ## Why the uniform operator is not a curvature
+# On a regular valence-6 patch, $L_u x \approx \tfrac{h^2}{4}\,\Delta x = -\tfrac{h^2}{2} H n$ with
+# $h$ the edge length, so $\tfrac12\|L_u x\|$ measures curvature *times edge length squared*: it
+# follows the sampling density. A UV sphere (dense at the poles) shows this: its true mean
+# curvature is constant.
+
+# %%
+Vs, Fs = shapes.uv_sphere(radius=uv_sphere["radius"], count=tuple(uv_sphere["count"]))
+Hs_u = curvature.mean_curvature(Vs, Fs, laplacian="uniform")
+Hs_c = curvature.mean_curvature(Vs, Fs, laplacian="cotan")
+cv = lambda x: float(np.std(x) / np.mean(x))  # noqa: E731
+sphere_result = {
+    "vertices": len(Vs), "radius": uv_sphere["radius"], "true_H": 1.0 / uv_sphere["radius"],
+    "cv_uniform": cv(Hs_u), "cv_cotan": cv(Hs_c),
+    "max_rel_err_cotan": float(np.max(np.abs(Hs_c * uv_sphere["radius"] - 1.0))),
+}
+uv = experiments.NamedMesh("uv-sphere", Vs, Fs, results.mesh_record("uv-sphere", Vs, Fs,
+                                                                    source="procedural"))
+# Both fields relative to their own mean, on one scale: the spread is what matters.
+rel = [Hs_u / Hs_u.mean(), Hs_c / Hs_c.mean()]
+uv_clip = experiments.clip_range(np.concatenate(rel), 100.0)
+experiments.field_figure([experiments.NamedMesh("uniform H_u / mean", Vs, Fs, {}),
+                          experiments.NamedMesh("cotan H / mean", Vs, Fs, {})], rel,
+                         f"{out_dir}/uv_sphere.png", views=["iso"], label="value / mean",
+                         clips=[uv_clip, uv_clip], ncols=2)
+sphere_result
+
+# %% [markdown]
+# On every mesh: the ratio $H_u / (H\,\bar h^2)$, with $H$ the cotangent mean curvature of
+# section 3 and $\bar h^2$ the mean squared length of the edges at the vertex, against the ¼ that
+# the expansion predicts for a regular patch; and how strongly $\log(H_u/H)$ follows
+# $\log \bar h^2$.
+
+# %%
+def _local_h2(V, F):
+    # Mean squared length of the edges at each vertex.
+    E = mesh.edges(F)
+    w = np.sum((V[E[:, 0]] - V[E[:, 1]]) ** 2, axis=1)
+    deg = np.bincount(E.ravel(), minlength=len(V))
+    s = np.bincount(E[:, 0], w, len(V)) + np.bincount(E[:, 1], w, len(V))
+    return np.divide(s, deg, out=np.zeros(len(V)), where=deg > 0)
+
+
+sampling = []
+for m in data:
+    interior = ~mesh.boundary_vertices(m.F, len(m.V))
+    Hc = curvature.mean_curvature(m.V, m.F, laplacian="cotan")
+    Hu = curvature.mean_curvature(m.V, m.F, laplacian="uniform")
+    h2 = _local_h2(m.V, m.F)
+    ok = interior & (Hc > 1e-9 * Hc.max()) & (Hu > 0) & (h2 > 0)
+    if ok.sum() < 100:  # too few vertices for statistics to mean anything (the cube has 8)
+        continue
+    ratio = Hu[ok] / (Hc[ok] * h2[ok])
+    q1, med, q3 = np.percentile(ratio, [25, 50, 75])
+    sampling.append({
+        "name": m.name, "ratio_median": med, "ratio_q1": q1, "ratio_q3": q3,
+        "h2_cv": float(np.std(h2[ok]) / np.mean(h2[ok])),
+        "corr_log_ratio_log_h2": float(np.corrcoef(np.log(Hu[ok] / Hc[ok]),
+                                                   np.log(h2[ok]))[0, 1]),
+    })
+sampling
+
+# %%
+medians = [s["ratio_median"] for s in sampling]
+results.save(out_dir, {
+    "meshes": table,
+    "max_gauss_bonnet_error": max(r["gauss_bonnet_error"] for r in table),
+    "sampling_summary": {"median_min": min(medians), "median_max": max(medians)},
+    "bbox_ratio": max(r["bbox_diagonal"] for r in table) / min(r["bbox_diagonal"] for r in table),
+    "clip_ranges": {"uniform_H": ranges_H, "K": ranges_K},
+    "uv_sphere": sphere_result,
+    "sampling": sampling,
+    "percentile": percentile, "percentile_K": percentile_K,
+}, meshes=[m.record for m in data] + [uv.record],
+   parameters={"quick": quick, "meshes": meshes, "views": views, "percentile": percentile,
+               "percentile_K": percentile_K,
+               "uv_sphere": uv_sphere})

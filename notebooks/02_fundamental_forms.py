@@ -1,0 +1,207 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # 2 · Fundamental forms and normal curvature of the ellipsoid
+#
+# $p(u,v) = (a\cos u\sin v,\; b\sin u\sin v,\; c\cos v)$. We derive the first and second
+# fundamental forms symbolically, evaluate the normal curvature at $(a,0,0)$, and compare the
+# discrete estimators of sections 1 and 3 with the exact curvatures on ellipsoid meshes of growing
+# resolution.
+
+# %% tags=["parameters"]
+quick = False
+out_dir = "../figures/02_fundamental_forms"
+a, b, c = 1.0, 0.8, 0.6
+levels = [1, 2, 3, 4, 5, 6]
+quick_levels = [2, 3, 4, 5]
+n_directions = 181
+error_level = 4
+error_threshold = 0.01
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+import sympy as sp
+from meshlap import curvature, experiments, results, shapes, surfaces
+
+if quick:
+    levels = quick_levels
+
+# %% [markdown]
+# ## The forms, derived by sympy
+
+# %%
+forms = surfaces.ellipsoid_fundamental_forms().as_dict()
+for key in ("E", "F", "G", "e", "f", "g"):
+    display(sp.Eq(sp.Symbol(key), forms[key]))  # noqa: F821 (IPython's display)
+
+# %% [markdown]
+# ## Normal curvature at $(a, 0, 0)$
+# $\kappa_n(A,B) = \dfrac{eA^2+2fAB+gB^2}{EA^2+2FAB+GB^2}$ for the tangent $t = A\,x_u + B\,x_v$.
+
+# %%
+kn_expr = surfaces.normal_curvature_symbolic()
+A_, B_, a_, b_, c_ = (surfaces.SYMBOLS[k] for k in "ABabc")
+expected = a_ * (A_**2 + B_**2) / (b_**2 * A_**2 + c_**2 * B_**2)
+symbolic_ok = sp.simplify(kn_expr - expected) == 0
+k1, k2 = surfaces.principal_curvatures_at_a00(a, b, c)
+display(sp.Eq(sp.Symbol("kappa_n"), sp.simplify(kn_expr)))  # noqa: F821
+symbolic_ok, (k1, k2)
+
+# %% [markdown]
+# The direction is an angle $\phi$ in the tangent plane measured with the metric:
+# $t = \cos\phi\,x_u/\|x_u\| + \sin\phi\,x_v/\|x_v\|$, i.e. $A = \cos\phi/b$, $B = \sin\phi/c$.
+# Euler's theorem then reads $\kappa_n = k_1\cos^2\phi + k_2\sin^2\phi$. The formula printed in the
+# original coursework's appendix differs from it by the factor $1/(bc)$.
+
+# %%
+phi = np.linspace(0.0, np.pi, n_directions)
+A, B = np.cos(phi) / b, np.sin(phi) / c
+kn = surfaces.normal_curvature(a, b, c, A, B)
+kn_euler = k1 * np.cos(phi) ** 2 + k2 * np.sin(phi) ** 2
+kn_orig = surfaces.original_appendix_normal_curvature(a, b, c, A, B)
+
+fig, ax = plt.subplots(figsize=(6.0, 3.4), dpi=200)
+ax.plot(np.degrees(phi), kn, lw=2, label=r"$\kappa_n$ from the forms")
+ax.plot(np.degrees(phi), kn_orig, "--", lw=1.5, label="original appendix formula")
+ax.axhline(k1, color="0.5", lw=0.8, ls=":")
+ax.axhline(k2, color="0.5", lw=0.8, ls=":")
+ax.text(181, k1, r"$a/b^2$", va="center")
+ax.text(181, k2, r"$a/c^2$", va="center")
+ax.set_xlabel(r"direction $\phi$ in the tangent plane (degrees)")
+ax.set_ylabel("normal curvature")
+ax.set_xlim(0, 180)
+ax.legend(frameon=False)
+fig.tight_layout()
+experiments.save_figure(fig, f"{out_dir}/normal_curvature.png")
+
+normal = {
+    "a": a, "b": b, "c": c, "k1": k1, "k2": k2, "symbolic_ok": bool(symbolic_ok),
+    "max_abs_euler_residual": float(np.max(np.abs(kn - kn_euler))),
+    "original_max_rel_error": float(np.max(np.abs(kn_orig - kn) / np.abs(kn))),
+    "original_factor": 1.0 / (b * c),
+}
+normal
+
+# %% [markdown]
+# ## Discrete estimators against the exact curvature
+# Ellipsoid meshes: an icosphere subdivided `level` times, scaled by $(a, b, c)$.
+
+# %%
+estimators = {
+    "H cotan, Voronoi mass": lambda V, F: curvature.mean_curvature(V, F, mass="voronoi"),
+    "H cotan, barycentric mass": lambda V, F: curvature.mean_curvature(V, F, mass="barycentric"),
+    "K angle defect / Voronoi area": lambda V, F: curvature.gaussian_curvature(V, F, area="voronoi"),
+    "K angle defect / barycentric area":
+        lambda V, F: curvature.gaussian_curvature(V, F, area="barycentric"),
+}
+rows = []
+for level in levels:
+    V, F = shapes.ellipsoid(a, b, c, subdivisions=level)
+    H_true, K_true = shapes.ellipsoid_curvature(V, a, b, c)
+    h = float(np.mean(np.linalg.norm(V[F[:, 0]] - V[F[:, 1]], axis=1)))
+    row = {"level": level, "vertices": len(V), "mean_edge": h}
+    for name, est in estimators.items():
+        truth = H_true if name.startswith("H") else K_true
+        err = np.abs(est(V, F) - truth) / np.abs(truth)
+        row[name] = {"max_rel": float(err.max()), "mean_rel": float(err.mean())}
+    err_H = np.abs(curvature.mean_curvature(V, F) - H_true) / H_true
+    row["H_vertices_above_threshold"] = int(np.sum(err_H > error_threshold))
+    Hu = curvature.mean_curvature(V, F, laplacian="uniform")
+    row["uniform H / true H (median)"] = float(np.median(Hu / H_true))
+    rows.append(row)
+
+slopes = {}
+hs = np.array([r["mean_edge"] for r in rows])
+colours = {"Voronoi": "C0", "barycentric": "C3"}
+fig, axes = plt.subplots(1, 2, figsize=(8.0, 3.4), dpi=200, sharex=True)
+for name in estimators:
+    ax = axes[0] if name.startswith("H") else axes[1]
+    area = "Voronoi" if "Voronoi" in name else "barycentric"
+    for stat, style in (("mean_rel", "-o"), ("max_rel", ":s")):
+        err = np.array([r[name][stat] for r in rows])
+        slope = float(np.polyfit(np.log(hs[-3:]), np.log(err[-3:]), 1)[0])
+        slopes[f"{name} ({stat})"] = slope
+        ax.loglog(hs, err, style, ms=3, color=colours[area],
+                  label=f"{area}, {stat.split('_')[0]} (slope {slope:.2f})")
+for ax, title in zip(axes, ("mean curvature H", "Gaussian curvature K"), strict=True):
+    ax.set_title(title)
+    ax.set_xlabel("mean edge length")
+    ax.xaxis.set_minor_formatter(plt.NullFormatter())
+    ax.invert_xaxis()
+    ax.grid(True, which="major", lw=0.3, color="0.85")
+    ax.legend(frameon=False, fontsize=6.5)
+axes[0].set_ylabel("relative error at the vertices")
+fig.tight_layout()
+experiments.save_figure(fig, f"{out_dir}/convergence.png")
+slopes
+
+# %% [markdown]
+# Where is the largest error? On the mesh of level `error_level`:
+
+# %%
+Ve, Fe = shapes.ellipsoid(a, b, c, subdivisions=error_level)
+He_true, _ = shapes.ellipsoid_curvature(Ve, a, b, c)
+err_field = np.abs(curvature.mean_curvature(Ve, Fe) - He_true) / He_true
+em = experiments.NamedMesh(f"ellipsoid level {error_level}", Ve, Fe, {})
+experiments.field_figure([em], [err_field], f"{out_dir}/ellipsoid_error.png",
+                         views=["front", "top", "right"], label="relative error of H",
+                         clips=[(0.0, error_threshold)], ncols=3)
+
+# %%
+V, F = shapes.ellipsoid(a, b, c, subdivisions=levels[-1])
+i = int(np.argmin(np.linalg.norm(V - [a, 0.0, 0.0], axis=1)))
+H = curvature.mean_curvature(V, F, mass="voronoi")
+K = curvature.gaussian_curvature(V, F, area="voronoi")
+d1, d2 = curvature.principal_curvatures(H, K)
+at_a00 = {
+    "vertex": V[i].tolist(), "distance": float(np.linalg.norm(V[i] - [a, 0, 0])),
+    "kmax_discrete": float(d1[i]), "kmin_discrete": float(d2[i]),
+    "kmax_exact": float(max(k1, k2)), "kmin_exact": float(min(k1, k2)),
+    "H_exact": float((k1 + k2) / 2), "K_exact": float(k1 * k2),
+    "H_discrete": float(H[i]), "K_discrete": float(K[i]),
+}
+H_true, _ = shapes.ellipsoid_curvature(V, a, b, c)
+err = np.abs(H - H_true) / H_true
+worst = {"vertex": V[int(np.argmax(err))], "error": float(err.max())}
+at_a00
+
+# %% [markdown]
+# The claims the report's text makes about these numbers, checked so the build fails if a rerun
+# ever contradicts them.
+
+# %%
+max_slopes = [v for k, v in slopes.items() if "max_rel" in k]
+mean_slopes = [v for k, v in slopes.items() if "mean_rel" in k]
+last = rows[-1]
+assert min(mean_slopes) > 1.5, mean_slopes  # "the mean error falls like h^2"
+assert max(abs(s) for s in max_slopes) < 0.3, max_slopes  # "the largest error does not fall"
+for q in ("H cotan", "K angle defect"):  # "the Voronoi areas lower that plateau"
+    vor = next(v for k, v in last.items() if k.startswith(q) and "Voronoi" in k)
+    bary = next(v for k, v in last.items() if k.startswith(q) and "barycentric" in k)
+    assert vor["max_rel"] < bary["max_rel"], q
+assert normal["symbolic_ok"] and normal["max_abs_euler_residual"] < 1e-12
+above = [r["H_vertices_above_threshold"] for r in rows]
+assert max(above) <= 2 * min(above), above  # "a fixed handful of vertices", not a growing set
+
+# %%
+finest = results.mesh_record(f"ellipsoid-level{levels[-1]}", V, F, source="procedural")
+results.save(out_dir, {"normal_curvature": normal, "convergence": rows, "slopes": slopes,
+                       "at_a00": at_a00,
+                       "max_slope_range": {"min": min(max_slopes), "max": max(max_slopes)},
+                       "above_threshold_range": {"min": min(above), "max": max(above)},
+                       "threshold_percent": 100 * error_threshold, "worst": worst},
+             meshes=[finest],
+             parameters={"quick": quick, "a": a, "b": b, "c": c, "levels": levels,
+                         "n_directions": n_directions, "error_level": error_level,
+                         "error_threshold": error_threshold})

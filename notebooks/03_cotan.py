@@ -1,0 +1,157 @@
+# ---
+# jupyter:
+#   jupytext:
+#     text_representation:
+#       extension: .py
+#       format_name: percent
+#   kernelspec:
+#     display_name: Python 3
+#     language: python
+#     name: python3
+# ---
+
+# %% [markdown]
+# # 3 · The cotangent Laplace–Beltrami operator
+#
+# $L = M^{-1}C$ with $C_{ij} = \tfrac12(\cot\alpha_{ij} + \cot\beta_{ij})$ and $M$ the lumped
+# (diagonal) mass matrix; $Lx = -2Hn$, so $H = \tfrac12\|Lx\|$. We compare it with the uniform
+# operator, measure how the choice of vertex area matters, and treat the boundary.
+
+# %% tags=["parameters"]
+quick = False
+out_dir = "../figures/03_cotan"
+meshes = ["bumpy-cube-small", "bumpy-cube", "bunny", "camel", "cow_manifold2",
+          "cow_small_manifold2", "cube", "dragon_substitute", "lilium_s", "curvatures/plane"]
+quick_meshes = ["procedural:bumpy-cube", "procedural:torus", "procedural:ellipsoid",
+                "procedural:sphere", "procedural:plane"]
+compare = ["bumpy-cube", "bunny", "camel"]
+quick_compare = ["procedural:bumpy-cube", "procedural:torus"]
+open_meshes = ["curvatures/plane", "lilium_s"]
+quick_open_meshes = ["procedural:plane", "procedural:cylinder"]
+views = ["front", "iso"]
+percentile = 98.0
+sphere_levels = [2, 3, 4, 5]
+
+# %%
+import numpy as np
+from meshlap import curvature, experiments, mesh, operators, results, shapes
+
+if quick:
+    meshes, compare, open_meshes = quick_meshes, quick_compare, quick_open_meshes
+data = experiments.load_meshes(meshes)
+by_name = {m.name: m for m in data}
+
+# %% [markdown]
+# ## Cotangent mean curvature on every mesh
+
+# %%
+H_c = [curvature.mean_curvature(m.V, m.F, laplacian="cotan", mass="voronoi") for m in data]
+ranges_H = experiments.field_figure(data, H_c, f"{out_dir}/cotan_mean_curvature.png",
+                                    views=views, label="H = ½‖Lx‖ (per-mesh range)",
+                                    percentile=percentile)
+
+# %% [markdown]
+# ## Uniform against cotangent, side by side
+# Each row is one mesh: the uniform value on the left, the cotangent mean curvature on the right,
+# each in its own range. The rank correlation measures how much the two agree on *where* the
+# surface is curved, independently of units.
+
+# %%
+pairs, fields, agreement = [], [], []
+for name in compare:
+    m = by_name.get(name) or experiments.load_meshes([name])[0]
+    Hu = curvature.mean_curvature(m.V, m.F, laplacian="uniform")
+    Hc = curvature.mean_curvature(m.V, m.F, laplacian="cotan")
+    pairs += [experiments.NamedMesh(f"{m.name}: uniform", m.V, m.F, m.record),
+              experiments.NamedMesh(f"{m.name}: cotan", m.V, m.F, m.record)]
+    fields += [Hu, Hc]
+    rank = lambda x: np.argsort(np.argsort(x))  # noqa: E731
+    agreement.append({"name": m.name,
+                      "spearman": float(np.corrcoef(rank(Hu), rank(Hc))[0, 1])})
+experiments.field_figure(pairs, fields, f"{out_dir}/uniform_vs_cotan.png", views=["iso"],
+                         label="mean curvature (per-panel range)", percentile=percentile, ncols=2)
+agreement
+
+# %% [markdown]
+# ## Which vertex area? Sphere of radius 1
+# Barycentric cells (one third of each adjacent face) against the mixed Voronoi cells of Meyer et
+# al. (2003), on icospheres of growing resolution.
+
+# %%
+sphere_rows = []
+for level in sphere_levels:
+    V, F = shapes.sphere(radius=1.0, subdivisions=level)
+    row = {"level": level, "vertices": len(V)}
+    for mass in ("voronoi", "barycentric"):
+        H = curvature.mean_curvature(V, F, mass=mass)
+        K = curvature.gaussian_curvature(V, F, area=mass)
+        row[mass] = {"H_max_rel": float(np.max(np.abs(H - 1.0))),
+                     "K_max_rel": float(np.max(np.abs(K - 1.0)))}
+    sphere_rows.append(row)
+sphere_rows
+
+# %% [markdown]
+# ## The boundary
+# At a boundary vertex the one-ring is cut: the cotangent sum misses the weights of the faces that
+# are not there, so $Lx$ points into the mesh even on a flat plane, where $H$ should be $0$.
+# The treatment we use replaces boundary values by the harmonic extension of the interior values
+# (`curvature.fill_boundary`).
+
+# %%
+boundary_rows, before_after, ba_fields, ba_clips = [], [], [], []
+for name in open_meshes:
+    m = by_name.get(name) or experiments.load_meshes([name])[0]
+    bnd = mesh.boundary_vertices(m.F, len(m.V))
+    H = curvature.mean_curvature(m.V, m.F)
+    H_fill = curvature.fill_boundary(H, m.F, len(m.V))
+    boundary_rows.append({
+        "name": m.name, "boundary_vertices": int(bnd.sum()), "vertices": len(m.V),
+        "H_boundary_median": float(np.median(H[bnd])),
+        "H_boundary_max": float(np.max(H[bnd])),
+        "H_interior_median": float(np.median(H[~bnd])),
+        "H_interior_max": float(np.max(H[~bnd])),
+        "H_filled_boundary_max": float(np.max(np.abs(H_fill[bnd]))),
+        "boundary_share_of_top_1pct": float(
+            np.mean(bnd[np.argsort(H)[-max(1, len(H) // 100):]])),
+    })
+    before_after += [experiments.NamedMesh(f"{m.name}: raw", m.V, m.F, m.record),
+                     experiments.NamedMesh(f"{m.name}: boundary filled", m.V, m.F, m.record)]
+    ba_fields += [H, H_fill]
+    ba_clips += [(0.0, experiments.clip_range(H, percentile)[1])] * 2
+# Both panels of a mesh share one colour range, so the effect of the treatment is visible.
+experiments.field_figure(before_after, ba_fields, f"{out_dir}/boundary.png", views=["iso"],
+                         label="H (one range per mesh)", clips=ba_clips, ncols=2)
+boundary_rows
+
+# %% [markdown]
+# Invariants of $C$ over the whole collection: rows sum to zero, symmetric.
+
+# %%
+Cs = [operators.cotan_matrix(m.V, m.F) for m in data]
+checks = {"row_sum_max": max(float(np.abs(C.sum(axis=1)).max()) for C in Cs),
+          "asymmetry_max": max(float(abs(C - C.T).max()) for C in Cs)}
+checks
+
+# %% [markdown]
+# The claims the report's text makes about these numbers, checked so the build fails if a rerun
+# contradicts them.
+
+# %%
+first, last = sphere_rows[0], sphere_rows[-1]
+assert last["voronoi"]["H_max_rel"] < first["voronoi"]["H_max_rel"] / 10  # Voronoi converges
+assert last["barycentric"]["H_max_rel"] > 0.5 * first["barycentric"]["H_max_rel"]  # it does not
+for row in boundary_rows:  # the boundary dominates the raw field; the fill removes that
+    assert row["H_boundary_median"] > row["H_interior_median"]
+    assert row["boundary_share_of_top_1pct"] > 0.5
+    assert row["H_filled_boundary_max"] <= row["H_interior_max"]
+assert checks["row_sum_max"] < 1e-10 and checks["asymmetry_max"] < 1e-12
+
+# %%
+spearman = [a["spearman"] for a in agreement]
+results.save(out_dir, {
+    "agreement_range": {"min": min(spearman), "max": max(spearman)},
+    "clip_ranges": ranges_H, "agreement": agreement, "sphere": sphere_rows,
+    "boundary": boundary_rows, "operator_checks": checks,
+}, meshes=[m.record for m in data],
+   parameters={"quick": quick, "meshes": meshes, "compare": compare, "open_meshes": open_meshes,
+               "views": views, "percentile": percentile, "sphere_levels": sphere_levels})

@@ -1,0 +1,117 @@
+#import "../lib.typ": *
+#let R = results("03_cotan")
+#let D = R.display
+#let S = D.sphere.last()
+
+= The cotangent Laplace–Beltrami operator <sec-cotan>
+
+== Method
+
+For a piecewise-linear function on the mesh, the Dirichlet energy leads to the cotangent matrix
+@pinkall1993
+$ C_(i j) = 1/2 (cot alpha_(i j) + cot beta_(i j)) quad (j in cal(N)(i)), quad
+  C_(i i) = -sum_(j != i) C_(i j), $ <eq-cot>
+where $alpha_(i j)$ and $beta_(i j)$ are the angles opposite the edge $(i, j)$ in its two
+triangles (only one on a boundary edge). $C$ is symmetric and negative semi-definite, and $C x = 0$
+for every linear function $x$ at the interior vertices of a flat mesh (linear precision). $C$ is an
+_integrated_ operator; dividing by a vertex area gives the pointwise Laplace–Beltrami operator
+$ L = M^(-1) C, quad L x = -2 H bold(n), quad H = 1/2 norm(L x). $ <eq-lb>
+For the lumped mass matrix $M = "diag"(A_i)$ we compare the barycentric cell (a third of each
+adjacent triangle, as in the coursework) with the mixed Voronoi cell of @meyer2003, which uses
+the true Voronoi region inside non-obtuse triangles and falls back to half / a quarter of an
+obtuse triangle's area.
+
+== Implementation <sec-cotan-impl>
+
+`meshlap.operators.cotan_matrix` computes the three cotangents of every face at once from dot and
+cross products, $cot theta = (e_1 dot e_2) slash norm(e_1 times e_2)$, without trigonometric
+functions, and assembles $C$ in one sparse construction; a cached sparsity pattern lets later
+calls with new vertex positions (every smoothing step) refill only the values. A triangle of zero
+area has no defined cotangent: the coursework's loop divided by $tan 0$ and carried the
+resulting infinities and NaNs into its solves. We drop such triangles from $C$ (they have no area
+to contribute to $M$ either), warn with their count, and optionally clamp $|cot theta|$ as
+pmp-library does. Vertices of zero area get $H = 0$ instead of a division by zero. On this
+mesh collection the assembled $C$ has rows summing to at most #D.operator_checks.row_sum_max and
+is symmetric to #D.operator_checks.asymmetry_max.
+
+== Experiments
+
+@fig-cotan-H shows the cotangent mean curvature on every mesh. Unlike $H_u$ it is a curvature in
+units of inverse length, and it is high on ridges and in creases whatever the local sampling.
+@fig-uniform-vs-cotan puts the two side by side. Their Spearman rank correlation
+(@tab-agreement), which measures whether they agree on _where_ the surface is curved whatever
+their units, lies between #D.agreement_range.min and #D.agreement_range.max: on irregularly
+sampled meshes the uniform value ranks the vertices by their sampling rather than by curvature,
+the effect measured in @tab-sampling.
+
+#nbfig("03_cotan", "cotan_mean_curvature.png",
+  [Cotangent mean curvature $H = 1/2 norm(M^(-1) C x)$ with Voronoi areas, each mesh in its own
+  range.], label: <fig-cotan-H>)
+
+#nbfig("03_cotan", "uniform_vs_cotan.png",
+  [Uniform $H_u$ (left) against cotangent $H$ (right), each in its own range.], width: 80%,
+  label: <fig-uniform-vs-cotan>)
+
+#figure(
+  tbl((auto, auto), ([mesh], [Spearman $rho(H_u, H)$]),
+    ..D.agreement.map(r => (r.name, r.spearman)).flatten()),
+  caption: [Rank agreement of the uniform and cotangent values.],
+) <tab-agreement>
+
+*Vertex areas.* On the unit sphere the choice of $M$ decides whether $H$ converges
+(@tab-sphere). With #S.vertices vertices the mixed Voronoi areas give a largest relative error
+of #S.voronoi.H_max_rel in $H$ and #S.voronoi.K_max_rel in $K$; the barycentric cells of the
+coursework give #S.barycentric.H_max_rel and #S.barycentric.K_max_rel, and refining does not
+remove it.
+
+#figure(
+  tbl((auto, auto, auto, auto, auto, auto),
+    ([level], [vertices], [$H$ Voronoi], [$H$ barycentric], [$K$ Voronoi], [$K$ barycentric]),
+    ..D.sphere.map(r => (r.level, r.vertices, r.voronoi.H_max_rel, r.barycentric.H_max_rel,
+      r.voronoi.K_max_rel, r.barycentric.K_max_rel)).flatten()),
+  caption: [Largest relative error of $H$ and $K$ over the vertices of an icosphere of radius 1.],
+) <tab-sphere>
+
+== The boundary
+
+At a boundary vertex half of the one-ring is missing. @eq-cot then sums the weights of the
+triangles that exist only, so $C x$ no longer cancels and points into the mesh even on a flat
+plane, where $H$ is $0$ everywhere. @tab-boundary measures it on the open meshes: the median and
+largest $H$ on the boundary against the interior, and the share of boundary vertices among the
+1 % of vertices with the largest $H$.
+
+#figure(
+  tbl((auto, auto, auto, auto, auto, auto),
+    ([mesh], [boundary\ vertices], [median $H$\ boundary], [max $H$\ boundary],
+     [median $H$\ interior], [boundary share\ of top 1 %]),
+    ..D.boundary.map(r => (r.name, r.boundary_vertices, r.H_boundary_median, r.H_boundary_max,
+      r.H_interior_median, r.boundary_share_of_top_1pct)).flatten()),
+  caption: [The boundary artefact of the cotangent mean curvature.],
+) <tab-boundary>
+
+*Treatment.* The boundary values are not curvature estimates at all, so rather than patching the
+operator we replace them: `meshlap.curvature.fill_boundary` solves, for the boundary vertices
+only, the discrete Laplace equation $L_u h = 0$ with the interior values held fixed — each
+boundary value becomes the average of its neighbours, i.e. the harmonic extension of the interior
+field. It is one small sparse solve, needs no ghost geometry, and leaves every interior value
+untouched. After it the largest boundary value is
+#D.boundary.map(r => r.H_filled_boundary_max).join(" and ") on these meshes
+(@fig-boundary). The coursework suggested mirroring the one-ring across the boundary with ghost
+vertices; that repairs flat boundaries exactly but needs a choice of reflection on curved ones
+(e.g. the lilium's petals) and changes the operator itself, which the later sections reuse. The
+honest reading of a boundary value remains "unknown": the harmonic extension only keeps it from
+dominating figures and statistics.
+
+#nbfig("03_cotan", "boundary.png",
+  [Cotangent $H$ on the open meshes before (left) and after (right) replacing the boundary values
+  by the harmonic extension of the interior values; both panels of a mesh share one range.],
+  width: 80%, label: <fig-boundary>)
+
+== Where this differs from the original
+
+The coursework used barycentric areas and reported the cotangent curvature as "very consistent
+with expectations". Measured, the barycentric choice leaves the errors of @tab-sphere; switching
+to Voronoi areas is a one-word change in `mass_matrix` and is the default here. Its loop over
+faces into a `lil_matrix` is replaced by vectorised assembly; `bench/operators.py` times that
+loop against the vectorised code, and our assembly against libigl's and gpytoolbox's (the README
+quotes its latest table; timings are not part of this deterministic build).

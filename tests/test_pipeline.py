@@ -1,0 +1,202 @@
+"""The quick pipeline end to end: notebooks run headless, figures exist, the PDF quotes the results.
+
+One module-scoped build does what a user does: ``make report`` (here QUICK=1 into its own folder),
+``make report`` again (must do nothing, fast), ``make clean`` and a rebuild (results files must be
+byte-identical). The tests below assert on what those runs produced.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = "build/test-quick"
+
+# The figures each notebook must produce and the result keys the report reads.
+EXPECTED = {
+    "01_uniform": {
+        "figures": ["uniform_mean_curvature.png", "gaussian_curvature.png", "uv_sphere.png"],
+        "keys": ["meshes", "uv_sphere", "sampling", "clip_ranges"],
+    },
+    "02_fundamental_forms": {
+        "figures": ["normal_curvature.png", "convergence.png"],
+        "keys": ["normal_curvature", "convergence", "slopes", "at_a00"],
+    },
+    "03_cotan": {
+        "figures": ["cotan_mean_curvature.png", "uniform_vs_cotan.png", "boundary.png"],
+        "keys": ["agreement", "sphere", "boundary", "operator_checks"],
+    },
+}
+SECTIONS = ["Introduction", "The uniform Laplacian", "Fundamental forms",
+            "The cotangent Laplace–Beltrami operator"]
+
+pytestmark = pytest.mark.pipeline
+
+
+def _make(*args, timeout=900):
+    env = dict(os.environ)
+    t0 = time.perf_counter()
+    proc = subprocess.run(["make", "--no-print-directory", "QUICK=1", f"OUT={OUT}", *args],
+                          cwd=ROOT, env=env, capture_output=True, text=True, timeout=timeout)
+    return proc, time.perf_counter() - t0
+
+
+def _results_bytes():
+    fig = ROOT / OUT / "figures"
+    return {p.parent.name: p.read_bytes() for p in sorted(fig.glob("*/results.json"))}
+
+
+@pytest.fixture(scope="module")
+def build():
+    _make("clean")
+    first, t_first = _make("report")
+    assert first.returncode == 0, first.stdout[-3000:] + first.stderr[-3000:]
+    again, t_again = _make("report")
+    bytes_a = _results_bytes()
+    _make("clean")
+    rebuilt, _ = _make("report")
+    assert rebuilt.returncode == 0, rebuilt.stdout[-3000:] + rebuilt.stderr[-3000:]
+    return {"first": first, "t_first": t_first, "again": again, "t_again": t_again,
+            "bytes_a": bytes_a, "bytes_b": _results_bytes()}
+
+
+def test_every_notebook_ran(build):
+    nb = ROOT / OUT / "build" / "notebooks"
+    for name in EXPECTED:
+        executed = nb / f"{name}.out.ipynb"
+        assert executed.is_file(), executed
+        cells = json.loads(executed.read_text())["cells"]
+        errors = [o for c in cells for o in c.get("outputs", []) if o.get("output_type") == "error"]
+        assert not errors, (name, errors[:1])
+        html = (nb / f"{name}.html").read_text()
+        assert "cdnjs" not in html and "cdn.jsdelivr" not in html  # readable offline
+
+
+def test_figures_exist_and_are_not_blank(build):
+    from PIL import Image
+
+    for name, spec in EXPECTED.items():
+        for fig in spec["figures"]:
+            path = ROOT / OUT / "figures" / name / fig
+            assert path.is_file(), path
+            img = np.asarray(Image.open(path).convert("RGB"), dtype=np.float64)
+            assert min(img.shape[:2]) >= 300, (path, img.shape)
+            not_white = np.mean(np.any(img < 245, axis=2))
+            assert not_white > 0.02, (path, not_white)  # something was drawn
+            assert img.std() > 10, path
+
+
+def test_results_parse_with_provenance(build):
+    for name, spec in EXPECTED.items():
+        data = json.loads((ROOT / OUT / "figures" / name / "results.json").read_text())
+        for key in spec["keys"]:
+            assert key in data["results"], (name, key)
+            assert key in data["display"], (name, key)
+        assert data["parameters"]["quick"] is True
+        assert data["versions"]["numpy"]
+        for rec in data["meshes"].values():
+            assert len(rec["sha256"]) == 64
+
+
+def _pdf_text():
+    from pypdf import PdfReader
+
+    reader = PdfReader(ROOT / OUT / "report.pdf")
+    return "\n".join(page.extract_text() for page in reader.pages)
+
+
+def _squash(s):
+    return "".join(s.split())
+
+
+def test_pdf_has_the_sections_and_no_placeholders(build):
+    text = _pdf_text()
+    for title in SECTIONS:
+        assert _squash(title) in _squash(text), title
+    for word in ("TODO", "TBD", "placeholder", "Lorem"):
+        assert word not in text
+
+
+def test_pdf_numbers_equal_the_results(build):
+    """Numbers the report prints, looked up in the PDF's text."""
+    text = _squash(_pdf_text())
+    fig = ROOT / OUT / "figures"
+    d1 = json.loads((fig / "01_uniform" / "results.json").read_text())["display"]
+    d2 = json.loads((fig / "02_fundamental_forms" / "results.json").read_text())["display"]
+    d3 = json.loads((fig / "03_cotan" / "results.json").read_text())["display"]
+    wanted = [row["total_defect_over_2pi"] for row in d1["meshes"]]
+    wanted += [d1["uv_sphere"]["cv_uniform"], d1["uv_sphere"]["cv_cotan"]]
+    wanted += [d2["normal_curvature"]["k1"], d2["normal_curvature"]["k2"],
+               d2["normal_curvature"]["original_max_rel_error"]]
+    last = d3["sphere"][-1]
+    wanted += [last["voronoi"]["H_max_rel"], last["barycentric"]["H_max_rel"]]
+    wanted += [row["H_boundary_max"] for row in d3["boundary"]]
+    for value in wanted:
+        assert _squash(value) in text, value
+
+
+def test_second_run_does_nothing_and_is_fast(build):
+    again = build["again"]
+    assert again.returncode == 0
+    assert "meshlap.pipeline" not in again.stdout, again.stdout
+    assert build["t_again"] < 5.0
+
+
+def test_rebuild_from_clean_gives_identical_results(build):
+    assert build["bytes_a"].keys() == set(EXPECTED)
+    assert build["bytes_a"] == build["bytes_b"]
+
+
+def _run_pipeline(nb, figures, tmp_path):
+    return subprocess.run(
+        [sys.executable, "-m", "meshlap.pipeline", "run", str(nb), "--figures", str(figures),
+         "--build", str(tmp_path / "nb")],
+        capture_output=True, text=True, timeout=300, cwd=ROOT)
+
+
+NOTEBOOK = '''# %% tags=["parameters"]
+out_dir = "."
+quick = False
+
+# %%
+import json, os
+value = 1
+
+# %%
+{body}
+json.dump({{"value": value}}, open(os.path.join(out_dir, "results.json"), "w"))
+'''
+
+
+def test_a_raising_cell_stops_the_run_and_keeps_old_outputs(tmp_path):
+    figures = tmp_path / "figures"
+    nb = tmp_path / "09_demo.py"
+    nb.write_text(NOTEBOOK.format(body="value = 2"))
+    ok = _run_pipeline(nb, figures, tmp_path)
+    assert ok.returncode == 0, ok.stderr
+    good = (figures / "09_demo" / "results.json").read_bytes()
+
+    nb.write_text(NOTEBOOK.format(body="value = 1 / 0"))
+    bad = _run_pipeline(nb, figures, tmp_path)
+    assert bad.returncode == 1
+    last = bad.stderr.strip().splitlines()[-1]
+    assert "09_demo.py" in last and "cell 3" in last and "ZeroDivisionError" in last, last
+    # The old outputs are untouched, and no half-written folder is left beside them.
+    assert (figures / "09_demo" / "results.json").read_bytes() == good
+    assert [p.name for p in figures.iterdir()] == ["09_demo"]
+
+
+def test_a_notebook_that_writes_nothing_is_an_error(tmp_path):
+    nb = tmp_path / "08_silent.py"
+    nb.write_text('# %% tags=["parameters"]\nout_dir = "."\nquick = False\n\n# %%\nx = 1\n')
+    proc = _run_pipeline(nb, tmp_path / "figures", tmp_path)
+    assert proc.returncode == 1
+    assert "wrote no results.json" in proc.stderr
