@@ -76,5 +76,7 @@ unit: $(STAMP)
 lint: $(STAMP)
 	$(VENV)/bin/ruff check lib tests bench notebooks
 
+# build/README.md is tracked; everything else under build/ is generated.
+CLEAN_BUILD = $(if $(filter .,$(OUT)),$(filter-out build/README.md,$(wildcard build/*)),$(OUT)/build)
 clean:
-	rm -rf $(OUT)/build $(FIGURES)/[0-9]* $(FIGURES)/.[0-9]* $(PDF)
+	rm -rf $(CLEAN_BUILD) $(FIGURES)/[0-9]* $(FIGURES)/.[0-9]* $(PDF)

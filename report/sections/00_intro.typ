@@ -7,7 +7,8 @@ Laplacian and the cotangent Laplace–Beltrami operator — and what they say ab
 a surface. It follows the plan of a classic coursework report (coursework 2 of UCL's
 _Acquisition and Processing of 3D Geometry_), reruns its experiments on the same course meshes,
 and corrects it where it was wrong. Each section names the notebook that produced its figures and
-numbers; the notebooks call the small library `meshlap`, whose functions are tested against
+numbers; the notebooks call the small library `meshlap` (the operators are those of the standard references
+@botsch2010 @meyer2003), whose functions are tested against
 analytic truths (a sphere, an ellipsoid, a torus, flat grids) and against libigl.
 
 *Reproducing this document.* `make report` creates the Python environment from the pinned

@@ -9,7 +9,8 @@
 The uniform Laplacian treats the mesh as a graph. With $A$ the vertex adjacency matrix and
 $D = "diag"(d_i)$ the vertex degrees,
 $ L_u = D^(-1) A - I, quad (L_u x)_i = 1/d_i sum_(j in cal(N)(i)) (x_j - x_i), $ <eq-uniform>
-the vector from a vertex to the centroid of its one-ring. Its rows sum to zero, so constants are
+the vector from a vertex to the centroid of its one-ring — the "umbrella" operator of Taubin's
+signal-processing view of fairing @taubin1995. Its rows sum to zero, so constants are
 in its kernel. By analogy with $Delta x = -2 H bold(n)$ the coursework takes
 $H_u = 1/2 norm(L_u x)$ as a mean curvature. That analogy is loose: on a regular valence-6 patch
 with edge length $h$, a Taylor expansion gives $L_u x approx h^2/4 Delta x$, so $H_u$ is the mean

@@ -9,6 +9,7 @@
 
 The ellipsoid with semi-axes $a, b, c$ is parametrised by
 $ p(u, v) = (a cos u sin v, space b sin u sin v, space c cos v), quad u in [0, 2 pi), space v in [0, pi]. $ <eq-ellipsoid>
+We follow the notation of do Carmo @docarmo1976.
 Its tangent vectors are
 $ x_u = (-a sin u sin v, space b cos u sin v, space 0), quad
   x_v = (a cos u cos v, space b sin u cos v, space -c sin v), $
@@ -74,7 +75,7 @@ level #R.parameters.levels.last() the number of vertices whose $H$ is off by mor
 They are vertices that exist from the coarsest levels on — the worst, off by
 #D.worst.error, sits at $(#D.worst.vertex.join(", "))$ — and midpoint subdivision keeps the
 stretched, asymmetric shape of their one-rings at every level, while the cotangent formula
-converges pointwise only where the one-ring becomes locally symmetric. On this family of meshes
+converges pointwise only where the one-ring becomes locally symmetric @xu2004 @hildebrandt2006. On this family of meshes
 the discrete curvature converges in the mean, not uniformly. The Voronoi areas lower that plateau, one reason they are our
 default. The uniform value $H_u$ is no estimator at all: its median ratio to the true $H$
 falls from #D.convergence.first().at("uniform H / true H (median)") to

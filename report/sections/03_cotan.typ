@@ -16,7 +16,9 @@ triangles (only one on a boundary edge). $C$ is symmetric and negative semi-defi
 for every linear function $x$ at the interior vertices of a flat mesh (linear precision). $C$ is an
 _integrated_ operator; dividing by a vertex area gives the pointwise Laplace–Beltrami operator
 $ L = M^(-1) C, quad L x = -2 H bold(n), quad H = 1/2 norm(L x). $ <eq-lb>
-For the lumped mass matrix $M = "diag"(A_i)$ we compare the barycentric cell (a third of each
+That $C x$ is the integrated mean-curvature normal is the observation behind curvature flow
+@desbrun1999; which properties of a continuous Laplacian a discrete one can keep is the subject of
+@wardetzky2007. For the lumped mass matrix $M = "diag"(A_i)$ we compare the barycentric cell (a third of each
 adjacent triangle, as in the coursework) with the mixed Voronoi cell of @meyer2003, which uses
 the true Voronoi region inside non-obtuse triangles and falls back to half / a quarter of an
 obtuse triangle's area.
