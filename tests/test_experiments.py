@@ -65,11 +65,6 @@ def test_clip_range_constant_field_still_has_lo_below_hi(value, symmetric):
         assert lo == -hi
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="clip_range widens a constant field to (lo, lo + |lo|), which overflows to inf for "
-    "|lo| > max_float / 2: a finite field gets a non-finite colour range",
-)
 def test_clip_range_constant_huge_field_stays_finite():
     lo, hi = clip_range(np.full(5, 1e308))
     assert lo < hi and np.isfinite(hi)

@@ -78,17 +78,12 @@ def test_format_number_sig_argument():
     assert format_number(6.02214076e23, sig=4) == "6.022×10²³"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="format_number divides by 10**e, which underflows for subnormal x: 5e-324 raises "
-    "ZeroDivisionError and 1e-320 prints '1.002×10⁻³²⁰' (four wrong digits)",
-)
 @pytest.mark.parametrize("x, expected", [(5e-324, "4.94×10⁻³²⁴"), (1e-320, "1×10⁻³²⁰")])
 def test_format_number_subnormal(x, expected):
     assert format_number(x) == expected
 
 
-# Subnormal floats are left to the xfail above.
+# Subnormal floats have their own test above.
 _finite = st.floats(allow_nan=False, allow_infinity=False, allow_subnormal=False)
 
 
@@ -167,11 +162,6 @@ def test_display_leaves_strings_alone():
     assert display(["1.23456", "", "n/a"]) == ["1.23456", "", "n/a"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="display() iterates every np.ndarray; a 0-d array (e.g. np.asarray(x)) raises "
-    "TypeError 'iteration over a 0-d array' instead of formatting its number",
-)
 def test_display_zero_dimensional_array():
     assert display({"x": np.asarray(0.25)}) == {"x": "0.25"}
 

@@ -97,8 +97,8 @@ def clip_range(values, percentile=98.0, symmetric=False):
         return (-r, r)
     tail = (100.0 - percentile) / 2
     lo, hi = (float(x) for x in np.percentile(v, [tail, 100.0 - tail]))
-    if not hi > lo:
-        hi = lo + (abs(lo) if lo else 1.0)
+    if not hi > lo:  # a constant field: widen it, staying finite even next to the float limit
+        hi = float(np.nextafter(lo, np.inf)) if abs(lo) > 1e300 else lo + (abs(lo) or 1.0)
     return (lo, hi)
 
 

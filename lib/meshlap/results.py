@@ -159,17 +159,18 @@ def format_number(x, sig=3):
     if -3 <= e < 5:
         r = round(x, max(sig - 1 - e, 0))
         return str(int(r)) if r == int(r) else repr(r)
-    m = round(x / 10**e, sig - 1)
-    if abs(m) >= 10:  # rounding carried into the next decade
-        m, e = m / 10, e + 1
-    ms = str(int(m)) if m == int(m) else repr(m)
-    return f"{ms}\u00d710{str(e).translate(_SUPERSCRIPT)}"
+    # Python's own exponent formatting rounds correctly, subnormals included ("1.00e-320").
+    mantissa, exponent = f"{x:.{sig - 1}e}".split("e")
+    ms = mantissa.rstrip("0").rstrip(".") if "." in mantissa else mantissa
+    return f"{ms}\u00d710{str(int(exponent)).translate(_SUPERSCRIPT)}"
 
 
 def display(obj, sig=3):
     """The tree ``obj`` with every number replaced by :func:`format_number`'s string."""
     if isinstance(obj, dict):
         return {str(k): display(v, sig) for k, v in obj.items()}
+    if isinstance(obj, np.ndarray) and obj.ndim == 0:
+        return display(obj.item(), sig)
     if isinstance(obj, (list, tuple, np.ndarray)):
         return [display(v, sig) for v in obj]
     if isinstance(obj, (int, float, np.integer, np.floating, np.bool_)):
