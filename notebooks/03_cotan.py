@@ -62,8 +62,8 @@ for name in compare:
     m = by_name.get(name) or experiments.load_meshes([name])[0]
     Hu = curvature.mean_curvature(m.V, m.F, laplacian="uniform")
     Hc = curvature.mean_curvature(m.V, m.F, laplacian="cotan")
-    pairs += [experiments.NamedMesh(f"{m.name}: uniform", m.V, m.F, m.record),
-              experiments.NamedMesh(f"{m.name}: cotan", m.V, m.F, m.record)]
+    pairs += [experiments.NamedMesh(f"{m.name}: uniform H_u", m.V, m.F, m.record),
+              experiments.NamedMesh(f"{m.name}: cotan H", m.V, m.F, m.record)]
     fields += [Hu, Hc]
     rank = lambda x: np.argsort(np.argsort(x))  # noqa: E731
     agreement.append({"name": m.name,
@@ -115,7 +115,7 @@ for name in open_meshes:
             np.mean(bnd[np.argsort(H)[-max(1, len(H) // 100):]])),
     })
     before_after += [experiments.NamedMesh(f"{m.name}: raw", m.V, m.F, m.record),
-                     experiments.NamedMesh(f"{m.name}: boundary filled", m.V, m.F, m.record)]
+                     experiments.NamedMesh(f"{m.name}: filled", m.V, m.F, m.record)]
     ba_fields += [H, H_fill]
     ba_clips += [(0.0, experiments.clip_range(H, percentile)[1])] * 2
 # Both panels of a mesh share one colour range, so the effect of the treatment is visible.

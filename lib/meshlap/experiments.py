@@ -135,9 +135,10 @@ def field_figure(meshes, fields, path, *, views=("front",), label, cmap="viridis
         for view in views:
             images.append(render.render(m.V, m.F, field, view=view, size=size, clip=(lo, hi),
                                         cmap=cmap))
-            suffix = f" ({view})" if len(views) > 1 else ""
-            titles.append(f"{m.name}{suffix}\n[{results.format_number(lo)}, "
-                          f"{results.format_number(hi)}]")
+            # Two short lines: the mesh, then the view and the clip range.
+            rng = f"[{results.format_number(lo)}, {results.format_number(hi)}]"
+            name = m.name.split("/")[-1].removeprefix("procedural:")  # short enough for a cell
+            titles.append(f"{name}\n{view} · {rng}" if len(views) > 1 else f"{name}\n{rng}")
     if len({tuple(c) for c in clips}) == 1:  # one range for every panel: print its numbers
         colorbar = dict(cmap=cmap, clip=tuple(clips[0]), label=label)
     else:
