@@ -1,10 +1,13 @@
 """Benchmark: meshlap.operators against libigl and gpytoolbox (a script, not a test).
 
-    python bench/operators.py [--sizes 10k,100k,1M] [--repeat 3] [--no-armadillo]
+    python bench/operators.py [--sizes 10k,100k,1M] [--repeat 5] [--no-armadillo]
 
-Prints one table (operation × mesh, median wall time of --repeat runs) and writes it as JSON to
-bench/results/operators.json. Meshes: tori of the requested face counts, and the course's
-armadillo when $MESHLAP_MESH_DIR/armadillo.obj exists.
+Prints a header naming the machine (CPU, nproc, load, NumPy/SciPy/BLAS, libigl/gpytoolbox
+versions), then one table (operation × mesh: median wall time of --repeat runs, and libigl's
+min–max spread), and writes the same as JSON to bench/results/operators.json. The libraries are
+timed interleaved (meshlap, libigl, gpytoolbox, meshlap, ...), so a change in machine load hits
+all of them alike and the ratio stays meaningful. Meshes: tori of the requested face counts, and
+the course's armadillo when $MESHLAP_MESH_DIR/armadillo.obj exists.
 """
 
 from __future__ import annotations
@@ -71,6 +74,20 @@ def median_time(fn, repeat):
     return statistics.median(times)
 
 
+def interleaved_times(fns, repeat):
+    """Wall times of each callable (None: skipped), the callables alternating within a repeat."""
+    fns = {k: f for k, f in fns.items() if f}
+    for f in fns.values():  # warm-up: first-call costs (imports, allocator) are not measured
+        f()
+    times = {k: [] for k in fns}
+    for _ in range(repeat):
+        for k, f in fns.items():
+            t0 = time.perf_counter()
+            f()
+            times[k].append(time.perf_counter() - t0)
+    return times
+
+
 def coursework_loop(V, F):
     """The original coursework's approach: a Python loop over faces into a ``lil_matrix``.
 
@@ -98,27 +115,16 @@ def coursework_loop(V, F):
     return C.tocsr(), sp.diags(area)
 
 
-def gaussian_meshlap():
-    try:
-        from meshlap.curvature import gaussian_curvature
-
-        return "meshlap.curvature.gaussian_curvature", gaussian_curvature
-    except ImportError:
-        from meshlap.geometry import face_angles
-
-        def defect(V, F):
-            s = np.bincount(F.ravel(), weights=face_angles(V, F).ravel(), minlength=len(V))
-            return 2 * np.pi - s
-
-        return "angle defect (geometry.face_angles + bincount)", defect
-
-
 def bench_mesh(name, V, F, repeat, rows):
+    from meshlap.curvature import angle_defect, gaussian_curvature
+
     n = len(V)
     VORONOI = igl.MASSMATRIX_TYPE_VORONOI if igl else None
-    gauss_name, gauss = gaussian_meshlap()
     pattern = op.cotan_pattern(F, n)
     Vn = V + 1e-3 * np.random.default_rng(0).normal(size=V.shape)  # "new positions"
+
+    def igl_pointwise_k():
+        return igl.gaussian_curvature(V, F) / igl.massmatrix(V, F, VORONOI).diagonal()
 
     cases = {
         "C + M first assembly": (
@@ -138,30 +144,40 @@ def bench_mesh(name, V, F, repeat, rows):
             igl and (lambda: _igl_uniform(F, n)),
             None,
         ),
-        "Gaussian curvature": (
-            lambda: gauss(V, F),
+        # Like with like: the integrated angle defect (libigl: 2π − Σθ everywhere; meshlap:
+        # the Gauss-Bonnet boundary rule, so it also finds the boundary edges).
+        "angle defect (integrated K)": (
+            lambda: angle_defect(V, F),
             igl and (lambda: igl.gaussian_curvature(V, F)),
             gpy and (lambda: gpy.angle_defect(V, F)),
         ),
+        # Pointwise K = defect / Voronoi area: libigl's pair of calls, divided.
+        "pointwise K (defect / Voronoi area)": (
+            lambda: gaussian_curvature(V, F, area="voronoi"),
+            igl and igl_pointwise_k,
+            None,
+        ),
     }
     for op_name, (ours, theirs_igl, theirs_gpy) in cases.items():
-        t_ours = median_time(ours, repeat)
-        t_igl = median_time(theirs_igl, repeat) if theirs_igl else None
-        t_gpy = median_time(theirs_gpy, repeat) if theirs_gpy else None
+        t = interleaved_times({"meshlap": ours, "libigl": theirs_igl, "gpy": theirs_gpy}, repeat)
+        med = {k: statistics.median(v) for k, v in t.items()}
         rows.append(
             {
                 "operation": op_name,
                 "mesh": name,
                 "faces": int(len(F)),
                 "vertices": int(n),
-                "meshlap_s": t_ours,
-                "libigl_s": t_igl,
-                "gpytoolbox_s": t_gpy,
-                "meshlap_over_libigl": (t_ours / t_igl) if t_igl else None,
+                "meshlap_s": med["meshlap"],
+                "libigl_s": med.get("libigl"),
+                "gpytoolbox_s": med.get("gpy"),
+                "meshlap_over_libigl": (med["meshlap"] / med["libigl"])
+                if "libigl" in med
+                else None,
+                "meshlap_range_s": [min(t["meshlap"]), max(t["meshlap"])],
+                "libigl_range_s": [min(t["libigl"]), max(t["libigl"])] if "libigl" in t else None,
             }
         )
         print(_fmt_row(rows[-1]), flush=True)
-    return gauss_name
 
 
 def _igl_uniform(F, n):
@@ -171,27 +187,86 @@ def _igl_uniform(F, n):
 
 
 def _t(x):
-    return "—" if x is None else f"{x:8.4f}"
+    return "—" if x is None else f"{x:.4f}"
+
+
+def _spread(r):
+    rng = r["libigl_range_s"]
+    return "—" if rng is None else f"{rng[0]:.3f}–{rng[1]:.3f}"
 
 
 HEADER = (
-    f"{'operation':34s} {'mesh':>14s} {'faces':>9s} {'meshlap s':>9s} {'libigl s':>9s} "
-    f"{'gpy s':>9s} {'ml/igl':>7s}"
+    f"{'operation':36s} {'mesh':>11s} {'faces':>9s} {'meshlap s':>9s} {'libigl s':>9s} "
+    f"{'libigl min–max':>14s} {'gpy s':>8s} {'ml/igl':>6s}"
 )
 
 
 def _fmt_row(r):
     ratio = "—" if r["meshlap_over_libigl"] is None else f"{r['meshlap_over_libigl']:.2f}"
     return (
-        f"{r['operation']:34s} {r['mesh']:>14s} {r['faces']:>9d} {_t(r['meshlap_s']):>9s} "
-        f"{_t(r['libigl_s']):>9s} {_t(r['gpytoolbox_s']):>9s} {ratio:>7s}"
+        f"{r['operation']:36s} {r['mesh']:>11s} {r['faces']:>9d} {_t(r['meshlap_s']):>9s} "
+        f"{_t(r['libigl_s']):>9s} {_spread(r):>14s} {_t(r['gpytoolbox_s']):>8s} {ratio:>6s}"
     )
+
+
+def _cpu_model():
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def _blas():
+    """BLAS in use: threadpoolctl's report if installed, else NumPy's build configuration."""
+    try:
+        from threadpoolctl import threadpool_info
+
+        info = [i for i in threadpool_info() if i.get("user_api") == "blas"]
+        if info:
+            i = info[0]
+            return f"{i.get('internal_api')} {i.get('version')} ({i.get('num_threads')} threads)"
+    except ImportError:
+        pass
+    try:
+        b = np.show_config(mode="dicts")["Build Dependencies"]["blas"]
+        return f"{b.get('name')} {b.get('version')} (numpy build config)"
+    except Exception:  # older NumPy without mode="dicts"
+        return "unknown"
+
+
+def _dist_version(name):
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(name)
+    except PackageNotFoundError:
+        return "present"
+
+
+def machine_info():
+    load = os.getloadavg() if hasattr(os, "getloadavg") else None
+    return {
+        "cpu": _cpu_model(),
+        "nproc": os.cpu_count(),
+        "machine": platform.machine(),
+        "platform": platform.platform(),
+        "python": sys.version.split()[0],
+        "numpy": np.__version__,
+        "scipy": __import__("scipy").__version__,
+        "blas": _blas(),
+        "libigl": _dist_version("libigl") if igl else None,
+        "gpytoolbox": _dist_version("gpytoolbox") if gpy else None,
+        "loadavg_start": [round(x, 2) for x in load] if load else None,
+    }
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", default="10k,100k,1M", help="torus face counts, e.g. 10k,100k,1M")
-    ap.add_argument("--repeat", type=int, default=3, help="runs per timing; the median is kept")
+    ap.add_argument("--repeat", type=int, default=5, help="runs per timing; the median is kept")
     ap.add_argument("--no-armadillo", action="store_true")
     ap.add_argument("--out", default=str(HERE / "results" / "operators.json"))
     args = ap.parse_args(argv)
@@ -206,13 +281,20 @@ def main(argv=None):
         m = trimesh.load(arma, process=False)
         meshes.append(("armadillo", np.asarray(m.vertices, float), np.asarray(m.faces, np.int64)))
 
+    meta = machine_info()
+    meta["repeat"] = args.repeat
+    print(
+        f"machine: {meta['cpu']}, nproc {meta['nproc']}, load {meta['loadavg_start']}\n"
+        f"python {meta['python']}, numpy {meta['numpy']}, scipy {meta['scipy']}, "
+        f"BLAS {meta['blas']}\nlibigl {meta['libigl']}, gpytoolbox {meta['gpytoolbox']}; "
+        f"median of {args.repeat} interleaved runs\n"
+    )
     print(HEADER)
     rows = []
-    gauss_name = None
     for name, V, F in meshes:
         V = np.ascontiguousarray(V, dtype=np.float64)
         F = np.ascontiguousarray(F, dtype=np.int64)
-        gauss_name = bench_mesh(name, V, F, args.repeat, rows)
+        bench_mesh(name, V, F, args.repeat, rows)
 
     # The coursework's per-face loop, at 10k faces only (it is ~400x slower).
     V, F = torus_mesh(10_000)
@@ -223,20 +305,15 @@ def main(argv=None):
         f"\ncoursework per-face loop into lil_matrix, torus {len(F)} faces: {t_loop:.2f} s; "
         f"meshlap.laplace_beltrami {t_vec * 1e3:.2f} ms; loop / vectorised = {loop['ratio']:.0f}x"
     )
-    print(f"Gaussian curvature timed as: {gauss_name} (libigl: integrated angle defect only)")
+    load = os.getloadavg() if hasattr(os, "getloadavg") else None
+    meta["loadavg_end"] = [round(x, 2) for x in load] if load else None
+    print(f"load average at the end: {meta['loadavg_end']}")
 
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    meta = {
-        "python": sys.version.split()[0],
-        "numpy": np.__version__,
-        "scipy": __import__("scipy").__version__,
-        "machine": platform.machine(),
-        "cpus": os.cpu_count(),
-        "repeat": args.repeat,
-        "gaussian_curvature": gauss_name,
-    }
-    out.write_text(json.dumps({"meta": meta, "rows": rows, "coursework_loop": loop}, indent=2))
+    tmp = out.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps({"meta": meta, "rows": rows, "coursework_loop": loop}, indent=2))
+    tmp.replace(out)
     print(f"wrote {out}")
 
 

@@ -374,3 +374,70 @@ def test_random_meshes_finite_symmetric_rows_sum_zero(mesh):
     assert np.abs(C @ np.ones(len(V))).max() <= 1e-12 * scale
     assert np.abs(L @ np.ones(len(V))).max() <= 1e-12
     assert (M.diagonal() >= 0).all()
+
+
+# ---------------------------------------------------------------------------------------------
+# the blocked rebuild: meshes larger than one block of faces
+
+
+def test_blocked_assembly_matches_libigl_and_uncached_path():
+    from meshlap.operators import _BLOCK
+
+    V, F = torus(nu=160, nv=61)  # 19,520 faces: three blocks, the last one partial
+    assert len(F) > 2 * _BLOCK and len(F) % _BLOCK
+    rng = np.random.default_rng(5)
+    W = V + 0.02 * rng.normal(size=V.shape)
+    # an obtuse-heavy, irregular mesh; a zero-area face in the second block
+    W[F[_BLOCK + 17, 2]] = 0.5 * (W[F[_BLOCK + 17, 0]] + W[F[_BLOCK + 17, 1]])
+    pattern = cotan_pattern(F, len(V))
+    with pytest.warns(DegenerateFaceWarning, match="1 zero-area face"):
+        C0, M0 = laplace_beltrami(W, F)
+    with pytest.warns(DegenerateFaceWarning, match="1 zero-area face"):
+        C1, M1 = laplace_beltrami(W, F, pattern=pattern)
+    assert (C0 != C1).nnz == 0 and (M0 != M1).nnz == 0
+    # the per-vertex sums of the cached path add in the same order as mass_matrix's bincount
+    assert (mass_matrix(W, F) != M1).nnz == 0
+    keep = np.ones(len(F), dtype=bool)
+    keep[_BLOCK + 17] = False
+    assert rel_err(C1, igl.cotmatrix(W, F[keep])) < 1e-10
+    assert rel_err(M1, igl.massmatrix(W, F[keep], igl.MASSMATRIX_TYPE_VORONOI)) < 1e-10
+    assert abs(C1 - C1.T).max() == 0
+    assert np.abs(C1 @ np.ones(len(V))).max() < 1e-12 * abs(C1).max()
+
+
+@pytest.mark.parametrize("where", ["first", "middle", "last"])
+def test_pattern_refused_when_one_face_differs_in_any_block(where):
+    V, F = torus(nu=160, nv=61)
+    pattern = cotan_pattern(F, len(V))
+    G = F.copy()
+    f = {"first": 0, "middle": len(F) // 2, "last": len(F) - 1}[where]
+    G[f] = G[f, [0, 2, 1]]
+    for call in (
+        lambda: laplace_beltrami(V, G, pattern=pattern),
+        lambda: cotan_matrix(V, G, pattern=pattern),
+        lambda: uniform_laplacian(G, len(V), pattern=pattern),
+    ):
+        with pytest.raises(MeshError, match="different faces"):
+            call()
+    with pytest.raises(MeshError, match="different faces"):
+        laplace_beltrami(V, F[:-1], pattern=pattern)
+    with pytest.raises(MeshError, match="different faces"):
+        laplace_beltrami(np.vstack([V, V[:1]]), F, pattern=pattern)
+    # the faces as another array object (a copy, int32) are still accepted
+    C = cotan_matrix(V, F.astype(np.int32), pattern=pattern)
+    assert (C != cotan_matrix(V, F)).nnz == 0
+
+
+def test_non_manifold_edge_matches_libigl():
+    # three triangles on the edge (0, 1), plus a repeated-index face (trash corner)
+    V = np.array(
+        [[0, 0, 0], [1, 0, 0], [0.4, 1, 0], [0.6, -1, 0.1], [0.5, 0.2, 1]], dtype=np.float64
+    )
+    F = np.array([[0, 1, 2], [1, 0, 3], [0, 1, 4], [2, 3, 4]], dtype=np.int64)
+    C, M = laplace_beltrami(V, F)
+    assert rel_err(C, igl.cotmatrix(V, F)) < 1e-12
+    assert rel_err(M, igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI)) < 1e-12
+    Fd = np.vstack([F, [[2, 2, 4]]])
+    with pytest.warns(DegenerateFaceWarning, match="1 zero-area face"):
+        Cd, Md = laplace_beltrami(V, Fd, pattern=cotan_pattern(Fd, len(V)))
+    assert abs(Cd - C).max() == 0 and abs(Md - M).max() == 0

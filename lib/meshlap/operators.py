@@ -23,9 +23,12 @@ Speed
 -----
 The sparsity pattern depends only on the faces. :func:`cotan_pattern` computes it once (one sort
 of the ``3m`` corner edges) together with where every edge weight lands in the CSR ``data``
-array; each later assembly for new vertex positions is then a few vectorised passes over the
-faces and two ``np.bincount`` calls, with no COO → CSR conversion. Cotangents come from dot and
-cross products (no trigonometry), and :func:`laplace_beltrami` shares them with the Voronoi mass.
+array, as two constant sparse "gather" matrices (corners → edges, corners → vertices). Each later
+assembly for new vertex positions (``pattern=``) is then one pass over the faces in cache-sized
+blocks (cotangents from dot and cross products, no trigonometry; the Voronoi areas from the same
+per-face terms), two sparse matrix-vector products, one gather and one row reduction, with no
+COO → CSR conversion and no sort. At 1M faces that rebuild takes ~0.2× the time of libigl's
+``cotmatrix`` + ``massmatrix`` (``bench/operators.py``; numbers in ``bench/README.md``).
 """
 
 from __future__ import annotations
@@ -99,7 +102,8 @@ class CotanPattern:
 
     Built by :func:`cotan_pattern`; pass it as ``pattern=`` to :func:`cotan_matrix`,
     :func:`laplace_beltrami` or :func:`uniform_laplacian` to skip the sort on every rebuild (e.g.
-    once per smoothing iteration). All arrays are read-only.
+    once per smoothing iteration). All arrays are read-only. It holds ~220 bytes per face
+    (~220 MB at 1M faces), about half of it the two gather matrices that make a rebuild fast.
 
     Attributes
     ----------
@@ -119,6 +123,14 @@ class CotanPattern:
         Position in ``data`` of entry ``(edge_i, edge_j)`` and of ``(edge_j, edge_i)``.
     diag : (n,) intp array
         Position in ``data`` of entry ``(i, i)``.
+    slot_edge : (nnz,) intp array
+        The edge behind every entry of ``data``; ``n_edges`` at the diagonal entries.
+    edge_corners : (e + 1, 3m) scipy.sparse.csr_matrix
+        ``½`` at ``(corner_edge[c], c)``: ``edge_corners @ cot`` sums the half cotangents of
+        each edge (row ``e`` collects the discarded corners).
+    vertex_corners : (n, 3m) scipy.sparse.csr_matrix
+        ``1`` at ``(faces_t.flat[c], c)``: ``vertex_corners @ x`` sums a per-corner quantity
+        at each vertex, in the same order as ``np.bincount(faces_t.ravel(), x)`` (bit for bit).
     """
 
     n: int
@@ -131,6 +143,9 @@ class CotanPattern:
     upper: np.ndarray
     lower: np.ndarray
     diag: np.ndarray
+    slot_edge: np.ndarray
+    edge_corners: sp.csr_matrix
+    vertex_corners: sp.csr_matrix
 
     @property
     def n_edges(self):
@@ -242,79 +257,208 @@ def cotan_pattern(F, n):
     upper = upper.astype(np.intp)
     lower = lower.astype(np.intp)
     diag = diag.astype(np.intp)
-    _readonly(Ft, indptr, indices, corner_edge, edge_i, edge_j, upper, lower, diag)
-    return CotanPattern(n, Ft, indptr, indices, corner_edge, edge_i, edge_j, upper, lower, diag)
+    slot_edge = np.empty(nnz, dtype=np.intp)
+    slot_edge[upper] = ar
+    slot_edge[lower] = ar
+    slot_edge[diag] = e
+    # Scatter-adds as sparse matrix-vector products: csr_matvec streams its index once and
+    # writes each output once, 3-4x faster than np.bincount over the same 3m corners (which
+    # also re-scans the index for its min and max on every call).
+    if loop.any():
+        edge_corners = _corner_gather(corner_edge, e + 1, 0.5)
+    else:
+        # "order" already lists the corners grouped by edge, edges ascending.
+        starts = np.flatnonzero(first)
+        c_dtype = _index_dtype(3 * m)
+        edge_corners = sp.csr_matrix(
+            (
+                np.full(3 * m, 0.5),
+                order.astype(c_dtype),
+                np.r_[starts, 3 * m, 3 * m].astype(c_dtype),
+            ),
+            shape=(e + 1, 3 * m),
+        )
+    vertex_corners = _corner_gather(Ft.ravel(), n, 1.0)
+    _readonly(Ft, indptr, indices, corner_edge, edge_i, edge_j, upper, lower, diag, slot_edge)
+    for S in (edge_corners, vertex_corners):
+        _readonly(S.data, S.indices, S.indptr)
+    return CotanPattern(
+        n,
+        Ft,
+        indptr,
+        indices,
+        corner_edge,
+        edge_i,
+        edge_j,
+        upper,
+        lower,
+        diag,
+        slot_edge,
+        edge_corners,
+        vertex_corners,
+    )
 
 
-def _use_pattern(pattern, F, n, source="mesh"):
-    """The given pattern after checking it fits ``F`` and ``n``, or a new one."""
+def _corner_gather(target, rows, value):
+    """``(rows, c)`` CSR matrix with ``value`` at ``(target[k], k)``, columns ascending per row.
+
+    Built as the transpose of the one-entry-per-row matrix: scipy's CSR → CSC conversion is a
+    counting sort, O(c + rows), no comparison sort.
+    """
+    c = target.size
+    dt = _index_dtype(max(c, rows))
+    # Index arrays of the final dtype up front: scipy otherwise scans them to pick one.
+    A = sp.csr_matrix(
+        (np.full(c, value), target.astype(dt), np.arange(c + 1, dtype=dt)), shape=(c, rows)
+    ).tocsc()
+    return sp.csr_matrix((A.data, A.indices, A.indptr), shape=(rows, c))
+
+
+def _index_dtype(maxval):
+    return np.int32 if maxval < np.iinfo(np.int32).max else np.int64
+
+
+_PATTERN_MISMATCH = "{}: pattern was built for different faces or vertex count"
+
+
+def _use_pattern(pattern, F, n, source="mesh", compare=True):
+    """``(pattern, F_to_compare)``: the given pattern after checking it fits ``F`` and ``n``.
+
+    With no pattern, one is built from ``F`` (which validates ``F``) and there is nothing left to
+    compare. With a pattern, ``n`` and ``F``'s shape are checked here; the faces themselves are
+    compared here only if ``compare``, else the caller passes the returned ``F`` to
+    :func:`_face_terms`, which compares them block by block while the block is in cache (a
+    separate full comparison costs ~10 % of a rebuild).
+    """
     if pattern is None:
-        return cotan_pattern(F, n)
+        return cotan_pattern(F, n), None
     if not isinstance(pattern, CotanPattern):
         raise MeshError(f"{source}: pattern is a {type(pattern).__name__}, expected CotanPattern")
     F = np.asarray(F)
-    if (
-        pattern.n != n
-        or F.shape != pattern.faces_t.shape[::-1]
-        or not np.array_equal(F.T, pattern.faces_t)
-    ):
-        raise MeshError(f"{source}: pattern was built for different faces or vertex count")
-    return pattern
+    if pattern.n != n or F.shape != pattern.faces_t.shape[::-1]:
+        raise MeshError(_PATTERN_MISMATCH.format(source))
+    if compare:
+        if not np.array_equal(F.T, pattern.faces_t):
+            raise MeshError(_PATTERN_MISMATCH.format(source))
+        return pattern, None
+    return pattern, F
 
 
 # --------------------------------------------------------------------------------------------
 # per-face geometry
 
 
-def _face_terms(V, Ft):
-    """Cotangents, double areas and squared edge lengths of every face, corner-major.
+#: Faces per block of :func:`_face_terms`. The ~20 temporaries of a block (a few MB) then stay
+#: in the L2 cache; whole-mesh temporaries (24-72 MB at 1M faces) made every pass a trip to
+#: memory and a fresh allocation, and measured 2-3x slower. Measured best among 2k-64k.
+_BLOCK = 8192
 
-    Returns ``cot (3, m)``, ``dbl_area (m,)``, ``sq (3, m)`` (squared length of the edge opposite
-    each corner) and ``bad (m,) bool`` (faces dropped: zero or non-finite area). Dropped faces get
-    cot = 0, dbl_area = 0 and sq = 0, so they contribute to neither C nor M.
+# Corner rotations: row k of X[_NEXT] is row k+1 of X, of X[_PREV] row k+2.
+_NEXT = [1, 2, 0]
+_PREV = [2, 0, 1]
+
+
+def _face_terms(V, Ft, mass=None, compare=None, source="mesh"):
+    """Cotangents, per-corner vertex areas and dropped faces of every face, corner-major.
+
+    Parameters
+    ----------
+    V : (n, 3) float64 array
+    Ft : (3, m) int array
+        Faces, corner-major; indices already checked against ``n``.
+    mass : {None, "voronoi", "barycentric"}
+        Which per-corner area to return (None: none).
+    compare : (m, 3) array or None
+        If given, faces that must equal ``Ft.T``, else ``MeshError`` (the pattern check).
+
+    Returns
+    -------
+    cot : (3, m) float64 array
+        ``cot[k, f]`` at corner ``k`` of face ``f``; 0 in dropped faces.
+    corner : (3, m) float64 array or None
+        The area corner ``k`` of face ``f`` gives its vertex (see :func:`mass_matrix`); 0 in
+        dropped faces.
+    bad : (m,) bool array
+        Faces dropped: zero or non-finite area.
+
+    Notes
+    -----
+    The work is done in blocks of :data:`_BLOCK` faces, a loop over ~m/8192 blocks, each fully
+    vectorised (not a loop over faces). Per face: the three edge vectors ``e_k`` (opposite
+    corner ``k``), their squared lengths ``s_k``, the double area ``2A = |e_1 × e_2|`` once,
+    and ``cot_k = (e_{k+1}·e_{k+2}) / (−2A)`` with the dot product from the law of cosines,
+    ``e_{k+1}·e_{k+2} = s_k − (s_0 + s_1 + s_2)/2`` (no trigonometry, one square root a face).
     """
     m = Ft.shape[1]
-    # Structure of arrays, (xyz, corner, face): every pass below is over contiguous rows. Buffers
-    # are reused because at 1M faces each fresh temporary costs as much as the arithmetic.
-    P = np.take(np.ascontiguousarray(V.T), Ft, axis=1)
-    e = np.empty_like(P)  # e[:, k] is the edge opposite corner k, from corner k+1 to corner k+2
-    np.subtract(P[:, 2], P[:, 1], out=e[:, 0])
-    np.subtract(P[:, 0], P[:, 2], out=e[:, 1])
-    np.subtract(P[:, 1], P[:, 0], out=e[:, 2])
-    ee = np.multiply(e, e, out=P)
-    sq = np.add(ee[0], ee[1])
-    sq += ee[2]
-    # The edges leaving corner k are e[k+2] and -e[k+1], so cos(angle k) ∝ -e[k+1]·e[k+2], and
-    # since e[0] + e[1] + e[2] = 0 that dot product is (sq[k] - sq[k+1] - sq[k+2]) / 2 (the law
-    # of cosines, as libigl). The norm of e[1] x e[2] is the double area, the same at every
-    # corner; cot = cos/sin then needs no trigonometry and no square root but the area's.
-    dot = sq - 0.5 * sq.sum(axis=0)
-    e1, e2 = e[:, 1], e[:, 2]
-    c = np.empty((3, m))
-    buf = np.empty(m)
-    for d in range(3):  # the three components of the cross product
-        d1, d2 = (d + 1) % 3, (d + 2) % 3
-        np.multiply(e1[d1], e2[d2], out=c[d])
-        np.multiply(e1[d2], e2[d1], out=buf)
-        c[d] -= buf
-    np.multiply(c, c, out=c)
-    np.add(c[0], c[1], out=buf)
-    buf += c[2]
-    dbl_area = np.sqrt(buf)
-    tol = np.maximum(sq[0], sq[1], out=c[0])
-    np.maximum(tol, sq[2], out=tol)
-    tol *= ZERO_AREA_RTOL
-    # Written so NaN lands in "bad": a comparison with NaN is False.
-    good = dbl_area > tol
-    good &= np.isfinite(tol)
-    bad = ~good
-    inv = np.divide(-1.0, dbl_area, out=c[1], where=good)
-    cot = np.multiply(dot, inv, out=dot)
-    if bad.any():
-        cot[:, bad] = 0.0  # not inv = 0: NaN * 0 is NaN
-        dbl_area[bad] = 0.0
-        sq[:, bad] = 0.0
-    return cot, dbl_area, sq, bad
+    Vt = np.ascontiguousarray(V.T)
+    cot_out = np.empty((3, m))
+    corner_out = np.empty((3, m)) if mass is not None else None
+    good_out = np.empty(m, dtype=bool)
+    B = max(1, min(_BLOCK, m))
+    E = np.empty((3, 3, B))  # (xyz, corner, face): every pass runs over contiguous rows
+    T = np.empty((3, 3, B))
+    ob = np.empty((4, B), dtype=bool)
+    for s in range(0, m, B):
+        t = min(s + B, m)
+        b = t - s
+        idx = Ft[:, s:t]
+        if compare is not None and not np.array_equal(compare[s:t].T, idx):
+            raise MeshError(_PATTERN_MISMATCH.format(source))
+        P = np.take(Vt, idx, axis=1)  # (xyz, corner, face)
+        e, w = E[:, :, :b], T[:, :, :b]
+        # e[:, k] is the edge opposite corner k, from corner k+1 to corner k+2
+        np.subtract(P[:, 2], P[:, 1], out=e[:, 0])
+        np.subtract(P[:, 0], P[:, 2], out=e[:, 1])
+        np.subtract(P[:, 1], P[:, 0], out=e[:, 2])
+        np.multiply(e, e, out=w)
+        sq = np.add(w[0], w[1], out=w[0])
+        sq += w[2]
+        e1, e2 = e[:, 1], e[:, 2]
+        c = np.multiply(e1[_NEXT], e2[_PREV], out=w[1])
+        c -= e1[_PREV] * e2[_NEXT]
+        c *= c
+        dbl = np.add(c[0], c[1], out=w[2, 0])
+        dbl += c[2]
+        np.sqrt(dbl, out=dbl)
+        tol = np.maximum(sq[0], sq[1], out=w[2, 1])
+        np.maximum(tol, sq[2], out=tol)
+        tol *= ZERO_AREA_RTOL
+        # A comparison with NaN is False, and nothing exceeds an infinite tol: non-finite
+        # faces land in "bad" too.
+        good = np.greater(dbl, tol, out=good_out[s:t])
+        half = np.add(sq[0], sq[1], out=w[2, 2])
+        half += sq[2]
+        half *= 0.5
+        cot = np.subtract(sq, half, out=cot_out[:, s:t])  # e_{k+1}·e_{k+2}
+        inv = np.divide(-1.0, dbl, out=w[1, 0], where=good)
+        cot *= inv
+        if not good.all():
+            bad = ~good
+            cot[:, bad] = 0.0  # not inv = 0: NaN * 0 is NaN
+            dbl[bad] = 0.0
+            sq[:, bad] = 0.0
+        if mass == "barycentric":
+            np.divide(dbl, 6.0, out=corner_out[0, s:t])
+            corner_out[1:, s:t] = corner_out[0, s:t]
+        elif mass == "voronoi":
+            # Meyer et al. 2003, Fig. 4: inside a non-obtuse triangle the Voronoi area of
+            # corner k is (s_{k+1} cot_{k+1} + s_{k+2} cot_{k+2}) / 8; an obtuse triangle gives
+            # half its area to the obtuse corner and a quarter to each other one. A right angle
+            # is non-obtuse; both rules agree there.
+            sc = np.multiply(sq, cot, out=w[1])
+            corner = corner_out[:, s:t]
+            for k in range(3):  # three corners, not faces
+                np.add(sc[(k + 1) % 3], sc[(k + 2) % 3], out=corner[k])
+            corner *= 0.125
+            obtuse = np.less(cot, 0.0, out=ob[:3, :b])
+            any_obtuse = np.logical_or(obtuse[0], obtuse[1], out=ob[3, :b])
+            any_obtuse |= obtuse[2]
+            if any_obtuse.any():
+                mixed = np.add(obtuse, 1.0, out=w[1])  # 2 at the obtuse corner, else 1
+                mixed *= 0.125 * dbl
+                # np.where then a copy: ~3x faster than np.copyto(..., where=) here
+                corner[...] = np.where(any_obtuse, mixed, corner)
+    return cot_out, corner_out, ~good_out
 
 
 def _clamped(cot, clamp):
@@ -372,7 +516,7 @@ def face_cotangents(V, F, clamp=None):
     """
     V = _check_vertices(V)
     F = _check_faces(F, len(V))
-    cot, _, _, bad = _face_terms(V, np.ascontiguousarray(F.T))
+    cot, _, bad = _face_terms(V, np.ascontiguousarray(F.T))
     cot, n_clamped = _clamped(cot, clamp)
     _warn_degenerate(bad, n_clamped, clamp)
     return np.ascontiguousarray(cot.T)
@@ -383,42 +527,19 @@ def face_cotangents(V, F, clamp=None):
 
 
 def _fill_cotan(pattern, cot):
-    """CSR values of C from corner-major cotangents (3, m)."""
-    e = pattern.n_edges
-    w = 0.5 * np.bincount(pattern.corner_edge, weights=cot.ravel(), minlength=e + 1)[:e]
-    data = np.empty(pattern.nnz, dtype=np.float64)
-    data[pattern.upper] = w
-    data[pattern.lower] = w
-    n = pattern.n
-    data[pattern.diag] = -(
-        np.bincount(pattern.edge_i, weights=w, minlength=n)
-        + np.bincount(pattern.edge_j, weights=w, minlength=n)
-    )
+    """CSR matrix C from corner-major cotangents (3, m)."""
+    w = pattern.edge_corners @ cot.ravel()  # C_ij = ½ Σ cot, per edge
+    w[-1] = 0.0  # the discarded corners; the diagonal entries read it below
+    data = w.take(pattern.slot_edge)
+    # Rows are contiguous in data and the diagonal entries hold 0: a row's sum is one
+    # sequential reduction.
+    if pattern.n:
+        data[pattern.diag] = -np.add.reduceat(data, pattern.indptr[:-1])
     return pattern.matrix(data)
 
 
-def _fill_mass(Ft, n, kind, cot, dbl_area, sq):
-    """Diagonal CSR mass matrix from the per-face terms."""
-    if kind == "barycentric":
-        corner = np.broadcast_to(dbl_area / 6.0, Ft.shape)
-    else:
-        # Meyer et al. 2003, Fig. 4: inside a non-obtuse triangle the Voronoi area of corner k is
-        # (|e_{k+1}|² cot_{k+1} + |e_{k+2}|² cot_{k+2}) / 8; an obtuse triangle gives half its
-        # area to the obtuse corner and a quarter to each other one. A right angle is
-        # non-obtuse; both rules agree there.
-        t = sq * cot
-        corner = np.empty_like(cot)
-        np.add(t[1], t[2], out=corner[0])
-        np.add(t[2], t[0], out=corner[1])
-        np.add(t[0], t[1], out=corner[2])
-        corner *= 0.125
-        obtuse = cot < 0
-        any_obtuse = obtuse.any(axis=0)
-        if any_obtuse.any():
-            quarter = 0.125 * dbl_area
-            mixed = np.where(obtuse, 2.0 * quarter, quarter)
-            corner = np.where(any_obtuse, mixed, corner)
-    area = np.bincount(Ft.ravel(), weights=np.ravel(corner), minlength=n)
+def _diagonal(area):
+    n = area.size
     return sp.csr_matrix(
         (area, np.arange(n, dtype=np.int32), np.arange(n + 1, dtype=np.int32)), shape=(n, n)
     )
@@ -464,8 +585,8 @@ def cotan_matrix(V, F, clamp=None, pattern=None):
     this one drops zero-area faces.
     """
     V = _check_vertices(V)
-    pattern = _use_pattern(pattern, F, len(V))
-    cot, _, _, bad = _face_terms(V, pattern.faces_t)
+    pattern, compare = _use_pattern(pattern, F, len(V), compare=False)
+    cot, _, bad = _face_terms(V, pattern.faces_t, compare=compare)
     cot, n_clamped = _clamped(cot, clamp)
     _warn_degenerate(bad, n_clamped, clamp)
     return _fill_cotan(pattern, cot)
@@ -504,8 +625,9 @@ def mass_matrix(V, F, kind="voronoi"):
     V = _check_vertices(V)
     F = _check_faces(F, len(V))
     Ft = np.ascontiguousarray(F.T)
-    cot, dbl_area, sq, _ = _face_terms(V, Ft)
-    return _fill_mass(Ft, len(V), kind, cot, dbl_area, sq)
+    _, corner, _ = _face_terms(V, Ft, mass=kind)
+    # The same sums, in the same order, as pattern.vertex_corners @ corner in laplace_beltrami.
+    return _diagonal(np.bincount(Ft.ravel(), weights=corner.ravel(), minlength=len(V)))
 
 
 def laplace_beltrami(V, F, mass="voronoi", clamp=None, pattern=None):
@@ -539,12 +661,12 @@ def laplace_beltrami(V, F, mass="voronoi", clamp=None, pattern=None):
     """
     _check_kind(mass)
     V = _check_vertices(V)
-    pattern = _use_pattern(pattern, F, len(V))
-    cot, dbl_area, sq, bad = _face_terms(V, pattern.faces_t)
+    pattern, compare = _use_pattern(pattern, F, len(V), compare=False)
+    cot, corner, bad = _face_terms(V, pattern.faces_t, mass=mass, compare=compare)
     cot_c, n_clamped = _clamped(cot, clamp)
     _warn_degenerate(bad, n_clamped, clamp)
     C = _fill_cotan(pattern, cot_c)
-    M = _fill_mass(pattern.faces_t, len(V), mass, cot, dbl_area, sq)
+    M = _diagonal(pattern.vertex_corners @ corner.ravel())
     return C, M
 
 
@@ -593,7 +715,7 @@ def uniform_laplacian(F, n, pattern=None):
     direct equivalent (``igl.adjacency_matrix`` gives ``A``); gpytoolbox neither. It has the same
     sign convention as ``C`` (negative diagonal).
     """
-    pattern = _use_pattern(pattern, _check_faces(F, n), int(n))
+    pattern, _ = _use_pattern(pattern, _check_faces(F, n), int(n))
     n = pattern.n
     deg = np.diff(pattern.indptr).astype(np.int64) - 1
     inv_deg = np.divide(1.0, deg, out=np.zeros(n), where=deg > 0)
