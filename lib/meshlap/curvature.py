@@ -62,33 +62,6 @@ def _safe_divide(a, b):
     return np.divide(a, b, out=np.zeros_like(a, dtype=np.float64), where=b > 0)
 
 
-def _boundary_edge_count(F, n):
-    """How many boundary edges (used by one face) meet at each vertex, (n,) int64.
-
-    The same count as ``np.bincount(boundary_edges(F).ravel(), minlength=n)``, including a
-    face's degenerate "edge" (i, i), which counts twice at i. Why not that: ``mesh.edges``
-    sorts each half-edge's pair and runs ``np.unique`` (0.7 s at 1M faces, more than all of
-    ``igl.gaussian_curvature``); here one ``np.sort`` of the 3m keys ``min·n + max`` and a
-    neighbour comparison do it (~0.1 s).
-    """
-    F = np.asarray(F, dtype=np.int64)
-    if F.size == 0:
-        return np.zeros(n, dtype=np.int64)
-    G = np.roll(F, -1, axis=1)
-    key = np.minimum(F, G)
-    key *= n
-    key += np.maximum(F, G)
-    key = key.ravel()
-    key.sort()
-    # a key seen once differs from both neighbours in sorted order
-    new = key[1:] != key[:-1]
-    once = np.ones(key.size, dtype=bool)
-    once[1:] &= new
-    once[:-1] &= new
-    k = key[once]
-    return np.bincount(k // n, minlength=n) + np.bincount(k % n, minlength=n)
-
-
 def interior_mask(F, n):
     """Vertices that some face uses and that lie on no boundary edge.
 
@@ -218,7 +191,8 @@ def angle_defect(V, F):
     V, F = _as_mesh(V, F)
     n = len(V)
     angle_sum = np.bincount(F.ravel(), weights=face_angles(V, F).ravel(), minlength=n)
-    b = _boundary_edge_count(F, n)
+    # boundary edges meeting at each vertex (a degenerate "edge" (i, i) counts twice at i)
+    b = np.bincount(boundary_edges(F).ravel(), minlength=n)
     k = 2.0 * np.pi - 0.5 * np.pi * b - angle_sum
     k[~_used(F, n)] = 0.0
     return k

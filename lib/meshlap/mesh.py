@@ -50,13 +50,26 @@ def edges(F, return_counts=False):
         Each edge once, as ``(i, j)`` with ``i < j``, sorted lexicographically.
     counts : (e,) int64 array, only if ``return_counts``
     """
-    H = np.sort(halfedges(F), axis=1)
-    # Sorting one int64 key per edge is ~10x faster than np.unique(axis=0) on rows; the order
-    # is the same (lexicographic on (i, j)).
-    n = int(H.max()) + 1 if H.size else 1
-    keys, counts = np.unique(H[:, 0] * n + H[:, 1], return_counts=True)
-    E = np.stack([keys // n, keys % n], axis=1).astype(np.int64)
-    return (E, counts.astype(np.int64)) if return_counts else E
+    F = np.asarray(F, dtype=np.int64)
+    if F.size == 0:
+        E = np.empty((0, 2), dtype=np.int64)
+        return (E, np.empty(0, dtype=np.int64)) if return_counts else E
+    # One int64 key min·n + max per half-edge, one sort, runs found by neighbour comparison:
+    # several times faster than sorting rows (np.unique(axis=0)) and the same lexicographic order.
+    n = int(F.max()) + 1
+    G = np.roll(F, -1, axis=1)
+    key = np.minimum(F, G)
+    key *= n
+    key += np.maximum(F, G)
+    key = key.ravel()
+    key.sort()
+    start = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
+    unique = key[start]
+    E = np.stack([unique // n, unique % n], axis=1)
+    if not return_counts:
+        return E
+    counts = np.diff(np.append(start, key.size))
+    return E, counts.astype(np.int64)
 
 
 def _unique_row_count(A):
