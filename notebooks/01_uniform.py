@@ -92,8 +92,8 @@ uv = experiments.NamedMesh("uv-sphere", Vs, Fs, results.mesh_record("uv-sphere",
 # Both fields relative to their own mean, on one scale: the spread is what matters.
 rel = [Hs_u / Hs_u.mean(), Hs_c / Hs_c.mean()]
 uv_clip = experiments.clip_range(np.concatenate(rel), 100.0)
-experiments.field_figure([experiments.NamedMesh("uniform H_u / mean", Vs, Fs, {}),
-                          experiments.NamedMesh("cotan H / mean", Vs, Fs, {})], rel,
+experiments.field_figure([experiments.NamedMesh("uniform H_u, relative", Vs, Fs, {}),
+                          experiments.NamedMesh("cotan H, relative", Vs, Fs, {})], rel,
                          f"{out_dir}/uv_sphere.png", views=["iso"], label="value / mean",
                          clips=[uv_clip, uv_clip], ncols=2)
 sphere_result

@@ -104,7 +104,7 @@ def clip_range(values, percentile=98.0, symmetric=False):
 
 def field_figure(meshes, fields, path, *, views=("front",), label, cmap="viridis",
                  percentile=98.0, symmetric=False, ncols=4, size=(520, 520), suptitle=None,
-                 clips=None, fontsize=16):
+                 clips=None, fontsize=13):
     """A grid of meshes coloured by a scalar field, each clipped to its own percentile range.
 
     Parameters
