@@ -29,8 +29,9 @@ obtuse triangle's area.
 cross products, $cot theta = (e_1 dot e_2) slash norm(e_1 times e_2)$, without trigonometric
 functions, and assembles $C$ in one sparse construction; a cached sparsity pattern lets later
 calls with new vertex positions (every smoothing step) refill only the values. A triangle of zero
-area has no defined cotangent: the coursework's loop divided by $tan 0$ and carried the
-resulting infinities and NaNs into its solves. We drop such triangles from $C$ (they have no area
+area has no defined cotangent; the coursework's per-face loop divided by $tan 0$ when its
+smoothing experiments collapsed triangles (its notebook prints the division-by-zero warnings) and
+carried the infinities and NaNs into its linear solves. We drop such triangles from $C$ (they have no area
 to contribute to $M$ either), warn with their count, and optionally clamp $|cot theta|$ as
 pmp-library does. Vertices of zero area get $H = 0$ instead of a division by zero. On this
 mesh collection the assembled $C$ has rows summing to at most #D.operator_checks.row_sum_max and
@@ -38,8 +39,8 @@ is symmetric to #D.operator_checks.asymmetry_max.
 
 == Experiments
 
-@fig-cotan-H shows the cotangent mean curvature on every mesh. Unlike $H_u$ it is a curvature in
-units of inverse length, and it is high on ridges and in creases whatever the local sampling.
+@fig-cotan-H shows the cotangent mean curvature on every mesh. Unlike $H_u$ it is a curvature, in
+units of inverse length, and it is large where the surface bends sharply and small on flat and gently curved parts.
 @fig-uniform-vs-cotan puts the two side by side. Their Spearman rank correlation
 (@tab-agreement), which measures whether they agree on _where_ the surface is curved whatever
 their units, lies between #D.agreement_range.min and #D.agreement_range.max: on irregularly
