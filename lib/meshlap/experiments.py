@@ -47,6 +47,18 @@ def load_meshes(names):
     return out
 
 
+def _show_in_notebook(path):
+    """Display a written PNG inline when running in a Jupyter kernel (headless runs too, so the
+    exported HTML shows every figure); outside IPython do nothing."""
+    try:
+        from IPython import get_ipython
+        from IPython.display import Image, display
+    except ImportError:
+        return
+    if get_ipython() is not None:
+        display(Image(filename=str(path), width=900))
+
+
 def save_figure(fig, path, dpi=200):
     """Save a matplotlib figure as PNG atomically (temp file in the same folder, then rename)."""
     import os
@@ -146,4 +158,5 @@ def field_figure(meshes, fields, path, *, views=("front",), label, cmap="viridis
                         ticklabels=["low", "high"])
     render.panel(images, ncols=min(ncols, len(images)), titles=titles, suptitle=suptitle,
                  colorbar=colorbar, path=path, fontsize=fontsize)
+    _show_in_notebook(path)
     return ranges
