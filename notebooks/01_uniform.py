@@ -64,6 +64,7 @@ for m in data:
     table.append({
         "name": m.name, "vertices": len(m.V), "faces": len(m.F), "chi": chi,
         "boundary_edges": report.boundary_edges,
+        "pinched_vertices": report.nonmanifold_vertices,
         "bbox_diagonal": geometry.bounding_box_diagonal(m.V),
         "total_defect_over_2pi": float(defect.sum() / (2 * np.pi)),
         "gauss_bonnet_error": float(abs(defect.sum() - 2 * np.pi * chi)),

@@ -52,10 +52,13 @@ to $plus.minus 3$ before normalising; because $H_u$ scales with the mesh (the bo
   range symmetric about zero for each mesh that holds the central #D.percentile_K % of $|K|$.],
   label: <fig-gauss-K>)
 
+#let open-meshes = R.results.meshes.filter(r => r.boundary_edges > 0).map(r => r.name)
+#let pinched = R.results.meshes.filter(r => r.pinched_vertices > 0).map(r => r.name)
 @tab-gauss-bonnet checks Gauss–Bonnet on every mesh: the total angle defect divided by $2 pi$
-equals the Euler characteristic to rounding error, including on the meshes with a boundary
-(where the boundary rule of @eq-gauss is needed) and on the camel, whose one pinched vertex makes
-$chi = 1$ although it is closed.
+equals the Euler characteristic to rounding error#if open-meshes.len() > 0 [, including on the
+meshes with a boundary (#open-meshes.join(", ")), where the boundary rule of @eq-gauss is
+needed]#if pinched.len() > 0 [, and on #pinched.join(", "), whose pinched (non-manifold)
+vertices change $chi$ although the surface is closed].
 
 #figure(
   tbl((auto, auto, auto, auto, auto, auto),

@@ -100,8 +100,7 @@ field. It is one small sparse solve, needs no ghost geometry, and leaves every i
 untouched. After it the largest boundary value is
 #D.boundary.map(r => r.H_filled_boundary_max).join(" and ") on these meshes
 (@fig-boundary). The coursework suggested mirroring the one-ring across the boundary with ghost
-vertices; that repairs flat boundaries exactly but needs a choice of reflection on curved ones
-(e.g. the lilium's petals) and changes the operator itself, which the later sections reuse. The
+vertices; that repairs flat boundaries exactly but needs a choice of reflection on curved ones and changes the operator itself, which the later sections reuse. The
 honest reading of a boundary value remains "unknown": the harmonic extension only keeps it from
 dominating figures and statistics.
 
