@@ -25,6 +25,7 @@ from pathlib import Path
 import meshlap.operators as op
 import numpy as np
 import scipy.sparse as sp
+from meshlap._coursework import cotan_loop
 
 try:
     import igl
@@ -86,33 +87,6 @@ def interleaved_times(fns, repeat):
             f()
             times[k].append(time.perf_counter() - t0)
     return times
-
-
-def coursework_loop(V, F):
-    """The original coursework's approach: a Python loop over faces into a ``lil_matrix``.
-
-    Angles by arccos of normalised dot products, barycentric mass; reimplemented here only to
-    measure how much slower it is (the library never does this).
-    """
-    n = len(V)
-    C = sp.lil_matrix((n, n))
-    area = np.zeros(n)
-    for f in F:
-        p = V[f]
-        for k in range(3):
-            i, j, o = f[(k + 1) % 3], f[(k + 2) % 3], k
-            u = p[(o + 1) % 3] - p[o]
-            w = p[(o + 2) % 3] - p[o]
-            cos = np.dot(u, w) / (np.linalg.norm(u) * np.linalg.norm(w))
-            cot = 0.5 / np.tan(np.arccos(cos))
-            C[i, j] += cot
-            C[j, i] += cot
-            C[i, i] -= cot
-            C[j, j] -= cot
-        a = 0.5 * np.linalg.norm(np.cross(p[1] - p[0], p[2] - p[0]))
-        for v in f:
-            area[v] += a / 3
-    return C.tocsr(), sp.diags(area)
 
 
 def bench_mesh(name, V, F, repeat, rows):
@@ -298,7 +272,7 @@ def main(argv=None):
 
     # The coursework's per-face loop, at 10k faces only (it is ~400x slower).
     V, F = torus_mesh(10_000)
-    t_loop = median_time(lambda: coursework_loop(V, F), 1)
+    t_loop = median_time(lambda: cotan_loop(V, F), 1)
     t_vec = median_time(lambda: op.laplace_beltrami(V, F), max(args.repeat, 5))
     loop = {"faces": int(len(F)), "loop_s": t_loop, "meshlap_s": t_vec, "ratio": t_loop / t_vec}
     print(

@@ -31,13 +31,19 @@ quick_open_meshes = ["procedural:plane", "procedural:cylinder"]
 views = ["front", "iso"]
 percentile = 98.0
 sphere_levels = [2, 3, 4, 5]
+timing_torus = [100, 50]  # nu × nv grid: 10,000 faces
+quick_timing_torus = [40, 25]
 
 # %%
+import time
+
 import numpy as np
 from meshlap import curvature, experiments, mesh, operators, results, shapes
+from meshlap._coursework import cotan_loop
 
 if quick:
     meshes, compare, open_meshes = quick_meshes, quick_compare, quick_open_meshes
+    timing_torus = quick_timing_torus
 data = experiments.load_meshes(meshes)
 by_name = {m.name: m for m in data}
 
@@ -131,6 +137,33 @@ Cs = [operators.cotan_matrix(m.V, m.F) for m in data]
 checks = {"row_sum_max": max(float(np.abs(C.sum(axis=1)).max()) for C in Cs),
           "asymmetry_max": max(float(abs(C - C.T).max()) for C in Cs)}
 checks
+
+# %% [markdown]
+# ## What the per-face loop costs
+# The coursework assembled $C$ with a Python loop over faces into a `lil_matrix`
+# (`meshlap._coursework.cotan_loop` reproduces it, and a test checks it gives the same matrices).
+# Timings depend on the machine, so they go to `timings.json`, not to the deterministic
+# `results.json`; `bench/operators.py` is the full benchmark.
+
+# %%
+Vt, Ft = shapes.torus(nu=timing_torus[0], nv=timing_torus[1])
+
+
+def _best_of(fn, repeat):
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+t_loop = _best_of(lambda: cotan_loop(Vt, Ft), 1)
+t_vec = _best_of(lambda: operators.laplace_beltrami(Vt, Ft, mass="barycentric"), 5)
+timings = {"faces": len(Ft), "loop_s": t_loop, "vectorised_s": t_vec, "ratio": t_loop / t_vec}
+results.write_json(f"{out_dir}/timings.json", {"timings": timings,
+                                               "display": results.display(timings)})
+timings
 
 # %% [markdown]
 # The claims the report's text makes about these numbers, checked so the build fails if a rerun

@@ -441,3 +441,15 @@ def test_non_manifold_edge_matches_libigl():
     with pytest.warns(DegenerateFaceWarning, match="1 zero-area face"):
         Cd, Md = laplace_beltrami(V, Fd, pattern=cotan_pattern(Fd, len(V)))
     assert abs(Cd - C).max() == 0 and abs(Md - M).max() == 0
+
+
+def test_coursework_loop_reference_computes_the_same_matrices():
+    # bench/operators.py and section 3 time this loop against laplace_beltrami: like for like.
+    from meshlap import shapes
+    from meshlap._coursework import cotan_loop
+
+    V, F = shapes.torus(nu=12, nv=8)
+    C_loop, M_loop = cotan_loop(V, F)
+    C, M = laplace_beltrami(V, F, mass="barycentric")
+    assert abs(C_loop - C).max() <= 1e-12 * abs(C).max()
+    np.testing.assert_allclose(M_loop.diagonal(), M.diagonal(), rtol=1e-13)

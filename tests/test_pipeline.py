@@ -139,6 +139,8 @@ def test_pdf_numbers_equal_the_results(build):
     last = d3["sphere"][-1]
     wanted += [last["voronoi"]["H_max_rel"], last["barycentric"]["H_max_rel"]]
     wanted += [row["H_boundary_max"] for row in d3["boundary"]]
+    timings = json.loads((fig / "03_cotan" / "timings.json").read_text())["display"]
+    wanted += [timings["ratio"], timings["faces"]]
     for value in wanted:
         assert _squash(value) in text, value
 

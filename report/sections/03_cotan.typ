@@ -2,6 +2,8 @@
 #let R = results("03_cotan")
 #let D = R.display
 #let S = D.sphere.last()
+// Machine-dependent timings live apart from the deterministic results.json.
+#let T = json(figdir + "/03_cotan/timings.json").display
 
 = The cotangent Laplace–Beltrami operator <sec-cotan>
 
@@ -114,6 +116,7 @@ dominating figures and statistics.
 The coursework used barycentric areas and reported the cotangent curvature as "very consistent
 with expectations". Measured, the barycentric choice leaves the errors of @tab-sphere; switching
 to Voronoi areas is a one-word change in `mass_matrix` and is the default here. Its loop over
-faces into a `lil_matrix` is replaced by vectorised assembly; `bench/operators.py` times that
-loop against the vectorised code, and our assembly against libigl's and gpytoolbox's (the README
-quotes its latest table; timings are not part of this deterministic build).
+faces into a `lil_matrix` is replaced by vectorised assembly: on a torus of #T.faces faces the loop
+took #T.loop_s s and `laplace_beltrami` #T.vectorised_s s — the loop is #T.ratio times slower on
+the machine that built this PDF (`notebooks/03_cotan.py` times both; `bench/operators.py` compares our
+assembly with libigl's and gpytoolbox's up to a million faces).
