@@ -26,12 +26,12 @@ meshes = ["bumpy-cube-small", "bumpy-cube", "bunny", "camel", "cow_manifold2",
 quick_meshes = ["procedural:bumpy-cube", "procedural:torus", "procedural:ellipsoid", "procedural:sphere"]
 views = ["front", "iso"]
 percentile = 98.0
-percentile_K = 95.0
+percentile_K = 98.0
 uv_sphere = {"radius": 1.0, "count": [48, 24]}
 
 # %%
 import numpy as np
-from meshlap import curvature, experiments, geometry, mesh, results, shapes
+from meshlap import curvature, experiments, geometry, mesh, operators, results, shapes
 
 if quick:
     meshes = quick_meshes
@@ -45,11 +45,12 @@ data = experiments.load_meshes(meshes)
 H_u = [curvature.mean_curvature(m.V, m.F, laplacian="uniform") for m in data]
 K = [curvature.gaussian_curvature(m.V, m.F, area="barycentric") for m in data]
 ranges_H = experiments.field_figure(data, H_u, f"{out_dir}/uniform_mean_curvature.png",
-                                    views=views, label="uniform ½‖L_u x‖ (per-mesh range)",
-                                    percentile=percentile)
+                                    views=views, label="$H_u = ½‖L_u x‖$, per-mesh range",
+                                    percentile=percentile, scale="log")
 ranges_K = experiments.field_figure(data, K, f"{out_dir}/gaussian_curvature.png",
-                                    views=views, label="K (per-mesh symmetric range)",
-                                    cmap="coolwarm", percentile=percentile_K, symmetric=True)
+                                    views=views, label="$K$, per-mesh symmetric range",
+                                    cmap="coolwarm", percentile=percentile_K, symmetric=True,
+                                    scale="asinh")
 
 # %% [markdown]
 # ## Gauss–Bonnet: the angle defects add up to $2\pi\chi$
@@ -67,6 +68,7 @@ for m in data:
         "pinched_vertices": report.nonmanifold_vertices,
         "bbox_diagonal": geometry.bounding_box_diagonal(m.V),
         "total_defect_over_2pi": float(defect.sum() / (2 * np.pi)),
+        "is_substitute": "substitute" in m.name,
         "gauss_bonnet_error": float(abs(defect.sum() - 2 * np.pi * chi)),
     })
 table
@@ -102,25 +104,20 @@ sphere_result
 # %% [markdown]
 # On every mesh: the ratio $H_u / (H\,\bar h^2)$, with $H$ the cotangent mean curvature of
 # section 3 and $\bar h^2$ the mean squared length of the edges at the vertex, against the ¼ that
-# the expansion predicts for a regular patch; and how strongly $\log(H_u/H)$ follows
-# $\log \bar h^2$.
+# the expansion predicts for a regular patch; the share of $L_u x$ that is tangential (a drift
+# along the surface, which the expansion neglects and irregular one-rings produce); and the
+# correlation $r$ of $\log(H_u/H)$ with $\log \bar h^2$.
 
 # %%
-def _local_h2(V, F):
-    # Mean squared length of the edges at each vertex.
-    E = mesh.edges(F)
-    w = np.sum((V[E[:, 0]] - V[E[:, 1]]) ** 2, axis=1)
-    deg = np.bincount(E.ravel(), minlength=len(V))
-    s = np.bincount(E[:, 0], w, len(V)) + np.bincount(E[:, 1], w, len(V))
-    return np.divide(s, deg, out=np.zeros(len(V)), where=deg > 0)
-
-
 sampling = []
 for m in data:
     interior = ~mesh.boundary_vertices(m.F, len(m.V))
     Hc = curvature.mean_curvature(m.V, m.F, laplacian="cotan")
-    Hu = curvature.mean_curvature(m.V, m.F, laplacian="uniform")
-    h2 = _local_h2(m.V, m.F)
+    Lx = operators.uniform_laplacian(m.F, len(m.V)) @ m.V
+    Hu = 0.5 * np.linalg.norm(Lx, axis=1)
+    normal = np.einsum("ij,ij->i", Lx, geometry.vertex_normals(m.V, m.F))
+    tangential = np.sqrt(np.maximum(np.sum(Lx**2, axis=1) - normal**2, 0.0))
+    h2 = geometry.vertex_mean_squared_edge_length(m.V, m.F)
     ok = interior & (Hc > 1e-9 * Hc.max()) & (Hu > 0) & (h2 > 0)
     if ok.sum() < 100:  # too few vertices for statistics to mean anything (the cube has 8)
         continue
@@ -128,6 +125,7 @@ for m in data:
     q1, med, q3 = np.percentile(ratio, [25, 50, 75])
     sampling.append({
         "name": m.name, "ratio_median": med, "ratio_q1": q1, "ratio_q3": q3,
+        "tangential_share_median": float(np.median(tangential[ok] / (2 * Hu[ok]))),
         "h2_cv": float(np.std(h2[ok]) / np.mean(h2[ok])),
         "corr_log_ratio_log_h2": float(np.corrcoef(np.log(Hu[ok] / Hc[ok]),
                                                    np.log(h2[ok]))[0, 1]),
@@ -139,7 +137,10 @@ medians = [s["ratio_median"] for s in sampling]
 results.save(out_dir, {
     "meshes": table,
     "max_gauss_bonnet_error": max(r["gauss_bonnet_error"] for r in table),
-    "sampling_summary": {"median_min": min(medians), "median_max": max(medians)},
+    "sampling_summary": {"median_min": min(medians), "median_max": max(medians),
+                         "tangential_min": min(r["tangential_share_median"] for r in sampling),
+                         "tangential_max": max(r["tangential_share_median"] for r in sampling)},
+    "has_substitute": any(r["is_substitute"] for r in table),
     "bbox_ratio": max(r["bbox_diagonal"] for r in table) / min(r["bbox_diagonal"] for r in table),
     "clip_ranges": {"uniform_H": ranges_H, "K": ranges_K},
     "uv_sphere": sphere_result,

@@ -133,7 +133,7 @@ for name in estimators:
         slope = float(np.polyfit(np.log(hs[-3:]), np.log(err[-3:]), 1)[0])
         slopes[f"{name} ({stat})"] = slope
         ax.loglog(hs, err, style, ms=3, color=colours[area],
-                  label=f"{area}, {stat.split('_')[0]} (slope {slope:.2f})")
+                  label=f"{area}, {stat.split('_')[0]} (slope {results.format_number(slope)})")
 for ax, title in zip(axes, ("mean curvature H", "Gaussian curvature K"), strict=True):
     ax.set_title(title)
     ax.set_xlabel("mean edge length")
@@ -170,10 +170,20 @@ at_a00 = {
     "kmax_exact": float(max(k1, k2)), "kmin_exact": float(min(k1, k2)),
     "H_exact": float((k1 + k2) / 2), "K_exact": float(k1 * k2),
     "H_discrete": float(H[i]), "K_discrete": float(K[i]),
+    "kmin_rel_error": float(abs(d2[i] - min(k1, k2)) / min(k1, k2)),
+    "kmax_rel_error": float(abs(d1[i] - max(k1, k2)) / max(k1, k2)),
 }
 H_true, _ = shapes.ellipsoid_curvature(V, a, b, c)
 err = np.abs(H - H_true) / H_true
 worst = {"vertex": V[int(np.argmax(err))], "error": float(err.max())}
+# Subdivision keeps the coarser levels' vertices first: the level at which every badly
+# estimated vertex of the finest mesh already exists.
+bad = np.flatnonzero(err > error_threshold)
+sizes = {lvl: len(shapes.ellipsoid(a, b, c, subdivisions=lvl)[0]) for lvl in levels}
+born = min(lvl for lvl in levels if bad.max() < sizes[lvl])
+assert np.all(V[: sizes[born]] == shapes.ellipsoid(a, b, c, subdivisions=born)[0])
+worst.update({"bad_vertices": len(bad), "all_from_level": born})
+at_a00["born_level"] = min(lvl for lvl in levels if i < sizes[lvl])
 at_a00
 
 # %% [markdown]
@@ -191,8 +201,8 @@ for q in ("H cotan", "K angle defect"):  # "the Voronoi areas lower that plateau
     bary = next(v for k, v in last.items() if k.startswith(q) and "barycentric" in k)
     assert vor["max_rel"] < bary["max_rel"], q
 assert normal["symbolic_ok"] and normal["max_abs_euler_residual"] < 1e-12
-above = [r["H_vertices_above_threshold"] for r in rows]
-assert max(above) <= 2 * min(above), above  # "a fixed handful of vertices", not a growing set
+above = [r["H_vertices_above_threshold"] for r in rows[-3:]]  # the three finest levels
+assert max(above) <= 1.2 * min(above), above  # "a fixed handful of vertices", not a growing set
 
 # %%
 finest = results.mesh_record(f"ellipsoid-level{levels[-1]}", V, F, source="procedural")

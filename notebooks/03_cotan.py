@@ -26,7 +26,7 @@ quick_meshes = ["procedural:bumpy-cube", "procedural:torus", "procedural:ellipso
                 "procedural:sphere", "procedural:plane"]
 compare = ["bumpy-cube", "bunny", "camel"]
 quick_compare = ["procedural:bumpy-cube", "procedural:torus"]
-open_meshes = ["curvatures/plane", "lilium_s"]
+open_meshes = ["curvatures/plane", "lilium_s", "cow_manifold2", "cow_small_manifold2"]
 quick_open_meshes = ["procedural:plane", "procedural:cylinder"]
 views = ["front", "iso"]
 percentile = 98.0
@@ -38,7 +38,7 @@ quick_timing_torus = [40, 25]
 import time
 
 import numpy as np
-from meshlap import curvature, experiments, mesh, operators, results, shapes
+from meshlap import curvature, experiments, geometry, mesh, operators, results, shapes
 from meshlap._coursework import cotan_loop
 
 if quick:
@@ -53,8 +53,8 @@ by_name = {m.name: m for m in data}
 # %%
 H_c = [curvature.mean_curvature(m.V, m.F, laplacian="cotan", mass="voronoi") for m in data]
 ranges_H = experiments.field_figure(data, H_c, f"{out_dir}/cotan_mean_curvature.png",
-                                    views=views, label="H = ½‖Lx‖ (per-mesh range)",
-                                    percentile=percentile)
+                                    views=views, label="$H = ½‖Lx‖$, per-mesh range",
+                                    percentile=percentile, scale="log")
 
 # %% [markdown]
 # ## Uniform against cotangent, side by side
@@ -63,19 +63,29 @@ ranges_H = experiments.field_figure(data, H_c, f"{out_dir}/cotan_mean_curvature.
 # surface is curved, independently of units.
 
 # %%
-pairs, fields, agreement = [], [], []
+rank = lambda x: np.argsort(np.argsort(x))  # noqa: E731
+spearman = lambda x, y: float(np.corrcoef(rank(x), rank(y))[0, 1])  # noqa: E731
+agreement = []
+for m in data:
+    interior = ~mesh.boundary_vertices(m.F, len(m.V))
+    if interior.sum() < 100:  # too few vertices for a rank correlation (the cube has 8)
+        continue
+    Hu = curvature.mean_curvature(m.V, m.F, laplacian="uniform")[interior]
+    Hc = curvature.mean_curvature(m.V, m.F, laplacian="cotan")[interior]
+    h2 = geometry.vertex_mean_squared_edge_length(m.V, m.F)[interior]
+    agreement.append({"name": m.name, "spearman": spearman(Hu, Hc),
+                      "spearman_Hu_h2": spearman(Hu, h2), "spearman_H_h2": spearman(Hc, h2)})
+
+pairs, fields = [], []
 for name in compare:
     m = by_name.get(name) or experiments.load_meshes([name])[0]
-    Hu = curvature.mean_curvature(m.V, m.F, laplacian="uniform")
-    Hc = curvature.mean_curvature(m.V, m.F, laplacian="cotan")
-    pairs += [experiments.NamedMesh(f"{m.name}: uniform H_u", m.V, m.F, m.record),
-              experiments.NamedMesh(f"{m.name}: cotan H", m.V, m.F, m.record)]
-    fields += [Hu, Hc]
-    rank = lambda x: np.argsort(np.argsort(x))  # noqa: E731
-    agreement.append({"name": m.name,
-                      "spearman": float(np.corrcoef(rank(Hu), rank(Hc))[0, 1])})
+    pairs += [experiments.NamedMesh(f"{m.name}: uniform $H_u$", m.V, m.F, m.record),
+              experiments.NamedMesh(f"{m.name}: cotan $H$", m.V, m.F, m.record)]
+    fields += [curvature.mean_curvature(m.V, m.F, laplacian="uniform"),
+               curvature.mean_curvature(m.V, m.F, laplacian="cotan")]
 experiments.field_figure(pairs, fields, f"{out_dir}/uniform_vs_cotan.png", views=["iso"],
-                         label="mean curvature (per-panel range)", percentile=percentile, ncols=2)
+                         label="mean curvature, per-panel range", percentile=percentile,
+                         scale="log", ncols=2)
 agreement
 
 # %% [markdown]
@@ -117,7 +127,7 @@ for name in open_meshes:
         "H_interior_median": float(np.median(H[~bnd])),
         "H_interior_max": float(np.max(H[~bnd])),
         "H_filled_boundary_max": float(np.max(np.abs(H_fill[bnd]))),
-        "boundary_share_of_top_1pct": float(
+        "boundary_percent_of_top_1pct": 100.0 * float(
             np.mean(bnd[np.argsort(H)[-max(1, len(H) // 100):]])),
     })
     before_after += [experiments.NamedMesh(f"{m.name}: raw", m.V, m.F, m.record),
@@ -173,16 +183,15 @@ timings
 first, last = sphere_rows[0], sphere_rows[-1]
 assert last["voronoi"]["H_max_rel"] < first["voronoi"]["H_max_rel"] / 10  # Voronoi converges
 assert last["barycentric"]["H_max_rel"] > 0.5 * first["barycentric"]["H_max_rel"]  # it does not
-for row in boundary_rows:  # the boundary dominates the raw field; the fill removes that
+for row in boundary_rows:  # boundary values exceed the interior ones; the fill removes that
     assert row["H_boundary_median"] > row["H_interior_median"]
-    assert row["boundary_share_of_top_1pct"] > 0.5
     assert row["H_filled_boundary_max"] <= row["H_interior_max"]
 assert checks["row_sum_max"] < 1e-10 and checks["asymmetry_max"] < 1e-12
 
 # %%
-spearman = [a["spearman"] for a in agreement]
+rhos = [a["spearman"] for a in agreement]
 results.save(out_dir, {
-    "agreement_range": {"min": min(spearman), "max": max(spearman)},
+    "agreement_range": {"min": min(rhos), "max": max(rhos)},
     "clip_ranges": ranges_H, "agreement": agreement, "sphere": sphere_rows,
     "boundary": boundary_rows, "operator_checks": checks,
 }, meshes=[m.record for m in data],

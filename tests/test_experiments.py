@@ -225,3 +225,24 @@ def test_field_figure_mismatched_fields_raise(tiny_meshes, tmp_path):
             tiny_meshes, _fields(tiny_meshes)[:1], tmp_path / "bad.png", label="H", size=(160, 160)
         )
     assert not (tmp_path / "bad.png").exists()
+
+
+def test_field_figure_log_and_asinh_ranges_are_in_field_units(tiny_meshes, tmp_path):
+    rng = np.random.default_rng(0)
+    positive = [np.exp(rng.normal(size=len(m.V))) for m in tiny_meshes]
+    ranges = field_figure(tiny_meshes, positive, tmp_path / "log.png", label="H", scale="log",
+                          size=(160, 160))
+    for m, f in zip(tiny_meshes, positive, strict=True):
+        lo, hi = clip_range(np.log10(f))
+        np.testing.assert_allclose(ranges[m.name], [10**lo, 10**hi], rtol=1e-12)
+    signed = [rng.standard_cauchy(size=len(m.V)) for m in tiny_meshes]
+    ranges = field_figure(tiny_meshes, signed, tmp_path / "asinh.png", label="K", scale="asinh",
+                          symmetric=True, size=(160, 160))
+    for lo, hi in ranges.values():
+        assert lo == pytest.approx(-hi) and hi > 0
+
+
+def test_field_figure_explicit_clips_need_a_linear_scale(tiny_meshes, tmp_path):
+    with pytest.raises(ValueError):
+        field_figure(tiny_meshes, _fields(tiny_meshes), tmp_path / "x.png", label="H",
+                     scale="log", clips=[(0, 1), (0, 1)], size=(160, 160))

@@ -310,3 +310,18 @@ def test_diagonal_is_translation_invariant(pts, shift):
     P = np.array(pts)
     d = bounding_box_diagonal(P)
     assert bounding_box_diagonal(P + np.array(shift)) == pytest.approx(d, rel=1e-12, abs=1e-12)
+
+
+def test_vertex_mean_squared_edge_length():
+    from meshlap.geometry import vertex_mean_squared_edge_length
+    from meshlap.shapes import plane_grid
+
+    # Regular grid of spacing h: interior vertices have 4 axis edges (h²) and 2 diagonals (2h²).
+    V, F = plane_grid(nx=5, ny=5, size=4.0)
+    h2 = vertex_mean_squared_edge_length(V, F)
+    interior = (np.abs(V[:, 0]) < 1.9) & (np.abs(V[:, 1]) < 1.9)
+    np.testing.assert_allclose(h2[interior], (4 * 1.0 + 2 * 2.0) / 6, rtol=1e-14)
+    # Scales with the square of the mesh; an isolated vertex gets 0, not NaN.
+    np.testing.assert_allclose(vertex_mean_squared_edge_length(3 * V, F), 9 * h2, rtol=1e-14)
+    V2 = np.vstack([V, [[10.0, 10.0, 0.0]]])
+    assert vertex_mean_squared_edge_length(V2, F)[-1] == 0.0

@@ -114,9 +114,36 @@ def clip_range(values, percentile=98.0, symmetric=False):
     return (lo, hi)
 
 
+def _scaled(field, scale):
+    """``(transformed field, inverse)``: the colour scale of a field, and the map back to units.
+
+    "log" maps log10 of the positive values (zeros and negatives clamp to the smallest positive
+    value); "asinh" maps asinh(field / s) with s the median of the nonzero |field| — linear near
+    zero, logarithmic in both tails, for signed heavy-tailed fields such as Gaussian curvature.
+    """
+    f = np.asarray(field, dtype=np.float64)
+    if scale == "linear":
+        return f, lambda x: x
+    if scale == "log":
+        positive = f[np.isfinite(f) & (f > 0)]
+        floor = positive.min() if positive.size else 1.0
+        return np.log10(np.maximum(f, floor)), lambda x: 10.0**x
+    if scale == "asinh":
+        nonzero = np.abs(f[np.isfinite(f) & (f != 0)])
+        s = float(np.median(nonzero)) if nonzero.size else 1.0
+        return np.arcsinh(f / s), lambda x: s * np.sinh(x)
+    raise ValueError(f"scale must be 'linear', 'log' or 'asinh', not {scale!r}")
+
+
+def _is_constant(field):
+    f = np.asarray(field, dtype=np.float64)
+    f = f[np.isfinite(f)]
+    return f.size > 0 and np.ptp(f) <= 1e-9 * max(float(np.abs(f).max()), 1e-300)
+
+
 def field_figure(meshes, fields, path, *, views=("front",), label, cmap="viridis",
-                 percentile=98.0, symmetric=False, ncols=4, size=(520, 520), suptitle=None,
-                 clips=None, fontsize=13):
+                 percentile=98.0, symmetric=False, scale="linear", ncols=4, size=(520, 520),
+                 suptitle=None, clips=None, fontsize=13):
     """A grid of meshes coloured by a scalar field, each clipped to its own percentile range.
 
     Parameters
@@ -128,33 +155,50 @@ def field_figure(meshes, fields, path, *, views=("front",), label, cmap="viridis
     views : tuple of str
         Named camera views (see :func:`meshlap.render.render`); each mesh is shown in each view.
     label : str
-        Colour-bar label; each panel's title gives the mesh and its clip range.
+        Colour-bar label; each panel's title gives the mesh and its clip range (in the field's
+        units, whatever the scale).
+    percentile, symmetric
+        The clip range of each mesh (see :func:`clip_range`), taken on the scaled field.
+    scale : {"linear", "log", "asinh"}
+        Colour scale. Curvature fields are heavy-tailed: on a linear scale a few large values
+        leave most of a mesh in one colour. "log" suits positive fields (mean curvature),
+        "asinh" signed ones (Gaussian curvature, with ``symmetric=True``).
     clips : list of (lo, hi), optional
-        Explicit ranges, one per mesh, instead of the percentile ranges (to show two fields
-        on one scale).
+        Explicit ranges in the field's units, one per mesh, instead of the percentile ranges (to
+        show several fields on one scale); only with ``scale="linear"``.
 
     Returns
     -------
-    dict name -> [lo, hi], the clip range used for each mesh (for the results file).
+    dict name -> [lo, hi], the clip range used for each mesh, in the field's units.
     """
     from . import render
 
-    images, titles, ranges = [], [], {}
+    if clips is not None and scale != "linear":
+        raise ValueError("explicit clips go with scale='linear'")
+    scaled = [_scaled(f, scale) for f in fields]
     if clips is None:
-        clips = [clip_range(f, percentile, symmetric) for f in fields]
-    for m, field, (lo, hi) in zip(meshes, fields, clips, strict=True):
-        ranges[m.name] = [lo, hi]
+        clips = [clip_range(t, percentile, symmetric) for t, _ in scaled]
+    images, titles, ranges = [], [], {}
+    for m, field, (t, inverse), (lo, hi) in zip(meshes, fields, scaled, clips, strict=True):
+        ranges[m.name] = [float(inverse(lo)), float(inverse(hi))]
+        name = m.name.split("/")[-1].removeprefix("procedural:")  # short enough for a cell
+        if _is_constant(field):  # a widened range would colour rounding noise
+            rng = f"constant {results.format_number(float(np.nanmax(field)))}"
+        else:
+            rng = "[{}, {}]".format(*(results.format_number(x) for x in ranges[m.name]))
         for view in views:
-            images.append(render.render(m.V, m.F, field, view=view, size=size, clip=(lo, hi),
+            images.append(render.render(m.V, m.F, t, view=view, size=size, clip=(lo, hi),
                                         cmap=cmap))
             # Two short lines: the mesh, then the view and the clip range.
-            rng = f"[{results.format_number(lo)}, {results.format_number(hi)}]"
-            name = m.name.split("/")[-1].removeprefix("procedural:")  # short enough for a cell
             titles.append(f"{name}\n{view} · {rng}" if len(views) > 1 else f"{name}\n{rng}")
-    if len({tuple(c) for c in clips}) == 1:  # one range for every panel: print its numbers
+    suffix = {"linear": "", "log": ", log scale", "asinh": ", asinh scale"}[scale]
+    if len({tuple(c) for c in clips}) == 1 and scale == "linear":  # one range: print numbers
         colorbar = dict(cmap=cmap, clip=tuple(clips[0]), label=label)
+    elif symmetric:
+        colorbar = dict(cmap=cmap, clip=(-1.0, 1.0), label=label + suffix, ticks=[-1.0, 0.0, 1.0],
+                        ticklabels=["negative", "0", "positive"])
     else:
-        colorbar = dict(cmap=cmap, clip=(0.0, 1.0), label=label, ticks=[0.0, 1.0],
+        colorbar = dict(cmap=cmap, clip=(0.0, 1.0), label=label + suffix, ticks=[0.0, 1.0],
                         ticklabels=["low", "high"])
     render.panel(images, ncols=min(ncols, len(images)), titles=titles, suptitle=suptitle,
                  colorbar=colorbar, path=path, fontsize=fontsize)

@@ -124,6 +124,23 @@ def vertex_normals(V, F):
     return np.divide(out, length, out=np.zeros_like(out), where=length > 0)
 
 
+def vertex_mean_squared_edge_length(V, F):
+    """Mean squared length of the edges at each vertex, (n,) float64 (0 for isolated vertices).
+
+    The local sampling scale ``h̄²`` that the uniform Laplacian's value depends on
+    (``½‖L_u x‖ ≈ H h²/4`` on a regular patch).
+    """
+    from .mesh import edges  # topology lives in mesh; imported here to keep geometry light
+
+    V = np.asarray(V, dtype=np.float64)
+    n = len(V)
+    E = edges(F)
+    w = np.sum((V[E[:, 0]] - V[E[:, 1]]) ** 2, axis=1)
+    total = np.bincount(E[:, 0], w, n) + np.bincount(E[:, 1], w, n)
+    degree = np.bincount(E.ravel(), minlength=n)
+    return np.divide(total, degree, out=np.zeros(n), where=degree > 0)
+
+
 def bounding_box_diagonal(V):
     """Length of the axis-aligned bounding box's diagonal, ‖max(V) − min(V)‖."""
     V = np.asarray(V, dtype=np.float64)

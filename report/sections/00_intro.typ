@@ -34,5 +34,6 @@ $bold(n)$. @tab-conventions compares this with three common libraries.
   ),
   caption: [Sign and scaling conventions. "Integrated" curvature is the angle defect itself; the
   pointwise value divides it by the vertex area. At boundary vertices meshlap uses the defect
-  $pi - sum theta$ (see @sec-uniform); libigl uses $2 pi - sum theta$ everywhere.],
+  $pi - sum theta$ (see @sec-uniform); libigl uses $2 pi - sum theta$ everywhere, and
+  gpytoolbox returns 0 there.],
 ) <tab-conventions>

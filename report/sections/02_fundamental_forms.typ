@@ -35,10 +35,11 @@ $ kappa_n (A, B) = (e A^2 + 2 f A B + g B^2) / (E A^2 + 2 F A B + G B^2)
   = (a (A^2 + B^2)) / (b^2 A^2 + c^2 B^2). $ <eq-kn>
 Both forms are diagonal there, so $x_u$ and $x_v$ are the principal directions, with principal
 curvatures $k_1 = e slash E = a slash b^2$ and $k_2 = g slash G = a slash c^2$ — for
-$(a, b, c) = (#N.a, #N.b, #N.c)$, $k_1 = #N.k1$ and $k_2 = #N.k2$. Writing the direction as an
+$(a, b, c) = (#N.a, #N.b, #N.c)$, $k_1 = #N.k1$ and $k_2 = #N.k2$ (here $k_1 < k_2$: the
+indices follow the directions $x_u$, $x_v$, not the size). Writing the direction as an
 angle $phi$ measured in the tangent plane, $A = cos phi slash b$, $B = sin phi slash c$, @eq-kn
 becomes Euler's formula $kappa_n = k_1 cos^2 phi + k_2 sin^2 phi$; the notebook evaluates both
-on #R.parameters.n_directions directions and finds them equal to #N.max_abs_euler_residual
+on #R.parameters.n_directions directions and finds them equal to within #N.max_abs_euler_residual
 (@fig-kn). sympy confirms @eq-kn symbolically
 (#if R.results.normal_curvature.symbolic_ok [the difference simplifies to 0] else [*it does not*]).
 
@@ -48,7 +49,8 @@ on #R.parameters.n_directions directions and finds them equal to #N.max_abs_eule
   Dotted lines: the principal curvatures $a slash b^2$ and $a slash c^2$.], width: 80%,
   label: <fig-kn>)
 
-*The original's appendix.* The coursework's main text reaches @eq-kn, but the appendix evaluates
+*The original's appendix.* The coursework's main text reaches @eq-kn (although its first line
+writes the quotient with the two forms swapped, $t^T I t slash t^T I I t$), but the appendix evaluates
 $norm(x_u times x_v)$ at $(a, 0, 0)$ as $b^2 c^2$ instead of $b c$, obtains $e = g = a slash (b c)$,
 and prints $kappa_n = a (A^2 + B^2) slash (b c (b^2 A^2 + c^2 B^2))$. That is wrong by the factor
 $1 slash (b c)$ = #N.original_factor for our axes, a relative error of #N.original_max_rel_error
@@ -65,21 +67,25 @@ both vertex areas: over the three finest levels the fitted slopes are
 #D.slopes.at("H cotan, barycentric mass (mean_rel)") ($H$, barycentric),
 #D.slopes.at("K angle defect / Voronoi area (mean_rel)") ($K$, Voronoi) and
 #D.slopes.at("K angle defect / barycentric area (mean_rel)") ($K$, barycentric). The _largest_
-error does not fall at all (slopes between #D.max_slope_range.min and #D.max_slope_range.max):
-it settles at #D.convergence.last().at("H cotan, Voronoi mass").max_rel for $H$ with Voronoi areas
-and at #D.convergence.last().at("H cotan, barycentric mass").max_rel with barycentric ones. The
-largest errors sit on a fixed handful of vertices: from level #R.parameters.levels.first() to
-level #R.parameters.levels.last() the number of vertices whose $H$ is off by more than
-#D.threshold_percent % stays between #D.above_threshold_range.min and
-#D.above_threshold_range.max while the vertex count grows 4-fold a level (@fig-ellipsoid-error).
-They are vertices that exist from the coarsest levels on — the worst, off by
-#D.worst.error, sits at $(#D.worst.vertex.join(", "))$ — and midpoint subdivision keeps the
-stretched, asymmetric shape of their one-rings at every level, while the cotangent formula
-converges pointwise only where the one-ring becomes locally symmetric @xu2004 @hildebrandt2006. On this family of meshes
-the discrete curvature converges in the mean, not uniformly. The Voronoi areas lower that plateau, one reason they are our
-default. The uniform value $H_u$ is no estimator at all: its median ratio to the true $H$
-falls from #D.convergence.first().at("uniform H / true H (median)") to
-#D.convergence.last().at("uniform H / true H (median)") over the same levels, as $h^2$ does.
+error, over the same three levels, does not fall (slopes between #D.max_slope_range.min and
+#D.max_slope_range.max): it settles at #D.convergence.last().at("H cotan, Voronoi mass").max_rel
+for $H$ with Voronoi areas and at #D.convergence.last().at("H cotan, barycentric mass").max_rel
+with barycentric ones. It sits on a fixed handful of vertices: over those levels the number of
+vertices whose $H$ is off by more than #D.threshold_percent % stays between
+#D.above_threshold_range.min and #D.above_threshold_range.max while the vertex count grows
+4-fold a level (@fig-ellipsoid-error). On the finest mesh all #D.worst.bad_vertices of them are
+vertices that already exist at level #D.worst.all_from_level (midpoint subdivision keeps the
+coarser vertices); the worst, off by #D.worst.error, sits at $(#D.worst.vertex.join(", "))$.
+Subdivision keeps the stretched, asymmetric shape of those vertices' one-rings at every level,
+and pointwise convergence of the cotangent formula is guaranteed only where the one-ring becomes
+locally symmetric @xu2004 @hildebrandt2006. On this family of meshes the discrete curvature
+therefore converges in the mean, not uniformly; the Voronoi areas lower the plateau, one reason
+they are our default. (On the sphere of @sec-cotan the refined vertices are projected onto the
+surface, which regularises every one-ring, and there the Voronoi estimate does converge
+uniformly.) The uniform value $H_u$ is no estimator at all: its median ratio to the true $H$
+falls from #D.convergence.first().at("uniform H / true H (median)") at level
+#R.parameters.levels.first() to #D.convergence.last().at("uniform H / true H (median)") at level
+#R.parameters.levels.last(), as $h^2$ does.
 
 #nbfig("02_fundamental_forms", "ellipsoid_error.png",
   [Relative error of the cotangent mean curvature (Voronoi areas) on the ellipsoid mesh of level
@@ -96,4 +102,6 @@ At the finest level the vertex nearest to $(a, 0, 0)$
 #if R.results.at_a00.distance == 0 [is that point itself;] else [lies #D.at_a00.distance from it;] there the
 discrete principal curvatures, from $k_(1,2) = H plus.minus sqrt(H^2 - K)$, are
 #D.at_a00.kmin_discrete and #D.at_a00.kmax_discrete, against the exact #D.at_a00.kmin_exact and
-#D.at_a00.kmax_exact at $(a, 0, 0)$ itself.
+#D.at_a00.kmax_exact — relative errors of #D.at_a00.kmin_rel_error and
+#D.at_a00.kmax_rel_error: this point is a vertex of level #D.at_a00.born_level already, one of
+the coarse vertices whose error subdivision does not remove.

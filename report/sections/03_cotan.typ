@@ -35,7 +35,10 @@ area has no defined cotangent; the coursework's per-face loop divided by $tan 0$
 smoothing experiments collapsed triangles (its notebook prints the division-by-zero warnings) and
 carried the infinities and NaNs into its linear solves. We drop such triangles from $C$ (they have no area
 to contribute to $M$ either), warn with their count, and optionally clamp $|cot theta|$ as
-pmp-library does. Vertices of zero area get $H = 0$ instead of a division by zero. On this
+pmp-library does. This keeps the numbers finite but is not a cure: nearly flat "cap" triangles,
+with an angle close to $pi$, have a legitimately huge negative cotangent, and the principled fix
+for such meshes is an intrinsic Delaunay Laplacian (robust-laplacian, @sharp2020). Vertices of
+zero area get $H = 0$ instead of a division by zero. On this
 mesh collection the assembled $C$ has rows summing to at most #D.operator_checks.row_sum_max and
 is symmetric to #D.operator_checks.asymmetry_max.
 
@@ -45,25 +48,30 @@ is symmetric to #D.operator_checks.asymmetry_max.
 units of inverse length, and it is large where the surface bends sharply and small on flat and gently curved parts.
 @fig-uniform-vs-cotan puts the two side by side. Their Spearman rank correlation
 (@tab-agreement), which measures whether they agree on _where_ the surface is curved whatever
-their units, lies between #D.agreement_range.min and #D.agreement_range.max: on irregularly
-sampled meshes the uniform value ranks the vertices by their sampling rather than by curvature,
-the effect measured in @tab-sampling.
+their units, lies between #D.agreement_range.min and #D.agreement_range.max. The other two
+columns say why it can be low: they correlate each value with the local squared edge length
+$macron(h)^2$. Where a mesh is sampled more densely where it is curved, $H$ and $macron(h)^2$
+are anti-correlated, and $H_u approx H h^2 slash 4$ loses the ordering of $H$.
 
 #nbfig("03_cotan", "cotan_mean_curvature.png",
-  [Cotangent mean curvature $H = 1/2 norm(M^(-1) C x)$ with Voronoi areas, each mesh in its own
-  range.], label: <fig-cotan-H>)
+  [Cotangent mean curvature $H = 1/2 norm(M^(-1) C x)$ with Voronoi areas, on a logarithmic
+  colour scale, each mesh in its own range. On the open meshes the bright rims are the boundary
+  artefact of @sec-boundary.], label: <fig-cotan-H>)
 
 #nbfig("03_cotan", "uniform_vs_cotan.png",
-  [Uniform $H_u$ (left) against cotangent $H$ (right), each in its own range.], width: 80%,
+  [Uniform $H_u$ (left) against cotangent $H$ (right), each on a logarithmic colour scale in its
+  own range.], width: 80%,
   label: <fig-uniform-vs-cotan>)
 
 #figure(
-  tbl((auto, auto), ([mesh], [Spearman $rho(H_u, H)$]),
-    ..D.agreement.map(r => (r.name, r.spearman)).flatten()),
-  caption: [Rank agreement of the uniform and cotangent values.],
+  tbl((auto, auto, auto, auto),
+    ([mesh], [$rho(H_u, H)$], [$rho(H_u, macron(h)^2)$], [$rho(H, macron(h)^2)$]),
+    ..D.agreement.map(r => (r.name, r.spearman, r.spearman_Hu_h2, r.spearman_H_h2)).flatten()),
+  caption: [Spearman rank correlations at interior vertices: of the uniform and cotangent values,
+  and of each with the local squared edge length $macron(h)^2$.],
 ) <tab-agreement>
 
-*Vertex areas.* On the unit sphere the choice of $M$ decides whether $H$ converges
+*Vertex areas.* On the unit sphere the choice of $M$ decides whether $H$ converges uniformly
 (@tab-sphere). With #S.vertices vertices the mixed Voronoi areas give a largest relative error
 of #S.voronoi.H_max_rel in $H$ and #S.voronoi.K_max_rel in $K$; the barycentric cells of the
 coursework give #S.barycentric.H_max_rel and #S.barycentric.K_max_rel, and refining does not
@@ -77,20 +85,22 @@ remove it.
   caption: [Largest relative error of $H$ and $K$ over the vertices of an icosphere of radius 1.],
 ) <tab-sphere>
 
-== The boundary
+== The boundary <sec-boundary>
 
 At a boundary vertex half of the one-ring is missing. @eq-cot then sums the weights of the
 triangles that exist only, so $C x$ no longer cancels and points into the mesh even on a flat
 plane, where $H$ is $0$ everywhere. @tab-boundary measures it on the open meshes: the median and
 largest $H$ on the boundary against the interior, and the share of boundary vertices among the
-1 % of vertices with the largest $H$.
+1 % of vertices with the largest $H$. On every one of them the median boundary value exceeds the
+interior median; where the boundary is long it can supply all of the largest values, where it is a small hole it
+competes with genuinely curved parts.
 
 #figure(
   tbl((auto, auto, auto, auto, auto, auto),
     ([mesh], [boundary\ vertices], [median $H$\ boundary], [max $H$\ boundary],
-     [median $H$\ interior], [boundary share\ of top 1 %]),
+     [median $H$\ interior], [% boundary\ in top 1 %]),
     ..D.boundary.map(r => (r.name, r.boundary_vertices, r.H_boundary_median, r.H_boundary_max,
-      r.H_interior_median, r.boundary_share_of_top_1pct)).flatten()),
+      r.H_interior_median, r.boundary_percent_of_top_1pct)).flatten()),
   caption: [The boundary artefact of the cotangent mean curvature.],
 ) <tab-boundary>
 
@@ -100,9 +110,11 @@ only, the discrete Laplace equation $L_u h = 0$ with the interior values held fi
 boundary value becomes the average of its neighbours, i.e. the harmonic extension of the interior
 field. It is one small sparse solve, needs no ghost geometry, and leaves every interior value
 untouched. After it the largest boundary value is
-#D.boundary.map(r => r.H_filled_boundary_max).join(" and ") on these meshes
-(@fig-boundary). The coursework suggested mirroring the one-ring across the boundary with ghost
-vertices; that repairs flat boundaries exactly but needs a choice of reflection on curved ones and changes the operator itself, which the later sections reuse. The
+#D.boundary.map(r => [#r.H_filled_boundary_max (#r.name)]).join(", ") (@fig-boundary). It uses
+uniform (graph) weights, and boundary vertices with no path to an interior vertex keep their
+values, with a warning. The coursework suggested mirroring the one-ring across the boundary with
+ghost vertices; that repairs flat boundaries exactly but needs a choice of reflection on curved
+ones and changes the operator itself, which the coursework's smoothing sections reuse. The
 honest reading of a boundary value remains "unknown": the harmonic extension only keeps it from
 dominating figures and statistics.
 
@@ -111,7 +123,7 @@ dominating figures and statistics.
   by the harmonic extension of the interior values; both panels of a mesh share one range.],
   width: 80%, label: <fig-boundary>)
 
-== Where this differs from the original
+== Where this differs from the original <sec-cotan-differs>
 
 The coursework used barycentric areas and reported the cotangent curvature as "very consistent
 with expectations". Measured, the barycentric choice leaves the errors of @tab-sphere; switching
