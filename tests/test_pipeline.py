@@ -132,7 +132,7 @@ def test_pdf_numbers_equal_the_results(build):
     d1 = json.loads((fig / "01_uniform" / "results.json").read_text())["display"]
     d2 = json.loads((fig / "02_fundamental_forms" / "results.json").read_text())["display"]
     d3 = json.loads((fig / "03_cotan" / "results.json").read_text())["display"]
-    wanted = [row["total_defect_over_2pi"] for row in d1["meshes"]]
+    wanted = [row["gauss_bonnet_error"] for row in d1["meshes"]]
     wanted += [d1["uv_sphere"]["cv_uniform"], d1["uv_sphere"]["cv_cotan"]]
     wanted += [d2["normal_curvature"]["k1"], d2["normal_curvature"]["k2"],
                d2["normal_curvature"]["original_max_rel_error"]]
