@@ -4,10 +4,6 @@
 
 #let figdir = sys.inputs.at("figures", default: "/figures")
 #let results(nb) = json(figdir + "/" + nb + "/results.json")
-#let has-results(nb) = {
-  // Typst cannot test for a file; the pipeline passes the list of notebooks that ran.
-  sys.inputs.at("notebooks", default: "").split(",").contains(nb)
-}
 
 // A figure made by a notebook, with the notebook named in the caption.
 #let nbfig(nb, file, caption, width: 100%, label: none) = [

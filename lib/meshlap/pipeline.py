@@ -166,15 +166,13 @@ def build_report(figures, out, source=None):
         rel = figures.relative_to(ROOT)
     except ValueError:
         raise PipelineError(f"{figures}: the figures folder must lie inside {ROOT}") from None
-    # The sections whose notebook has run; the report includes only those.
-    ran = sorted(p.parent.name for p in figures.glob("[0-9][0-9]_*/results.json"))
     out = Path(out).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".pdf.tmp")
     try:
         typst.compile(
             str(source), output=str(tmp), root=str(ROOT), ignore_system_fonts=True,
-            sys_inputs={"figures": "/" + rel.as_posix(), "notebooks": ",".join(ran)},
+            sys_inputs={"figures": "/" + rel.as_posix()},
         )
     except Exception as exc:  # typst raises its own error type with a multi-line diagnostic
         tmp.unlink(missing_ok=True)
