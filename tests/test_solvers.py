@@ -21,7 +21,8 @@ def test_solve_matches_dense(symmetric):
     f = factor(A, symmetric=symmetric, method="splu")
     X = f.solve(B)
     np.testing.assert_allclose(X, np.linalg.solve(A.toarray(), B), rtol=1e-10, atol=1e-12)
-    np.testing.assert_allclose(f.solve(B[:, 0]), X[:, 0], rtol=1e-12)
+    # one column alone as in the block (atol: the torus has coordinates that are 0 up to 1e-16)
+    np.testing.assert_allclose(f.solve(B[:, 0]), X[:, 0], rtol=1e-12, atol=1e-14)
     assert f.method == "splu" and f.n == A.shape[0]
 
 
