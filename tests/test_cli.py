@@ -349,6 +349,42 @@ BAD = {
                     "'H' is neither a .npy file nor a vertex property"),
     "missing npy": ("render {blob} {t}/o.png --scalars {t}/x.npy", "x.npy: no such file"),
     "unknown command": ("smoothe {blob}", "invalid choice: 'smoothe'"),
+    "smooth no method": ("smooth {blob} {t}/o.obj", "required: --method"),
+    "smooth missing": ("smooth {t}/nope.obj {t}/o.obj --method implicit", "nope.obj: no such file"),
+    "smooth no faces": ("smooth {t}/nofaces.obj {t}/o.obj --method explicit", "no faces"),
+    "smooth lam negative": ("smooth {blob} {t}/o.obj --method explicit --lam -1",
+                            "--lam: expected 'auto' or a positive number"),
+    "smooth lam word": ("smooth {blob} {t}/o.obj --method explicit --lam fast",
+                        "got 'fast'"),
+    "smooth iterations 0": ("smooth {blob} {t}/o.obj --method taubin --iterations 0",
+                            "--iterations: expected a positive integer"),
+    "smooth uniform implicit": ("smooth {blob} {t}/o.obj --method implicit --laplacian uniform",
+                                "--laplacian uniform: only with --method explicit or taubin"),
+    "smooth volume explicit": ("smooth {blob} {t}/o.obj --method explicit --preserve-volume",
+                               "--preserve-volume: only with --method implicit"),
+    "smooth volume and fixed": ("smooth {blob} {t}/o.obj --method implicit --preserve-volume "
+                                "--fix-boundary", "--preserve-volume: not with --fix-boundary"),
+    "smooth suffix": ("smooth {blob} {t}/o.stl --method implicit",
+                      "output must end in .obj or .ply"),
+    "smooth collapses": ("smooth {blob} {t}/o.obj --method implicit --lam 100 --iterations 30 "
+                         "--no-preserve-volume", "failed at iteration"),
+    "eigen no k": ("eigen {blob} -o {t}/o.npz", "required: -k"),
+    "eigen k 0": ("eigen {blob} -k 0 -o {t}/o.npz", "-k: expected a positive integer"),
+    "eigen k > n": ("eigen {blob} -k 5000 -o {t}/o.npz", "-k: 5000 is more than the mesh's 642"),
+    "eigen suffix": ("eigen {blob} -k 4 -o {t}/o.npy", "output must end in .npz"),
+    "eigen mode >= k": ("eigen {blob} -k 4 -o {t}/o.npz --png-modes 1,4",
+                        "--png-modes: mode 4 needs -k 5 or more"),
+    "eigen modes word": ("eigen {blob} -k 4 -o {t}/o.npz --png-modes one",
+                         "--png-modes: expected mode indices"),
+    "eigen mass": ("eigen {blob} -k 4 -o {t}/o.npz --mass area", "invalid choice: 'area'"),
+    "eigen unused vertex": ("eigen {t}/unused.obj -k 2 -o {t}/o.npz",
+                            "unused.obj: 1 vertex with zero mass (first: vertex 4)"),
+    "eigen cmap": ("eigen {blob} -k 4 -o {t}/o.npz --png-modes 1 --cmap coolwarn",
+                   "--cmap: unknown colormap 'coolwarn'"),
+    "denoise no method": ("denoise {blob} {t}/o.obj", "required: --method"),
+    "denoise method": ("denoise {blob} {t}/o.obj --method median", "invalid choice: 'median'"),
+    "denoise set": ("denoise {blob} {t}/o.obj --method sun2007 --set threshold",
+                    "--set: expected NAME=VALUE"),
 }
 
 
@@ -358,17 +394,19 @@ def test_bad_input_exits_2_with_one_line(iso, meshes, case):
     (tmp / "empty.obj").write_text("")
     (tmp / "nofaces.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\n")
     np.save(tmp / "short.npy", np.zeros(7))
+    (tmp / "unused.obj").write_text(TET + "v 5 5 5\n")
     command, message = BAD[case]
     r = run(iso, *command.format(t=tmp, blob=meshes[0]).split())
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert r.stdout == "" and "Traceback" not in r.stderr
     assert r.stderr.startswith("meshlap") and r.stderr.count("\n") == 1, r.stderr
     assert message in r.stderr
-    assert not (tmp / "o.ply").exists() and not (tmp / "o.png").exists()
+    assert not list(tmp.glob("o.*")) and not list(tmp.glob("o_mode*"))
 
 
 def test_every_command_has_help_with_an_example(iso):
-    for command in ["check", "list", "fetch", "curvature", "render", "notebook", "pdf"]:
+    for command in ["check", "list", "fetch", "curvature", "render", "smooth", "denoise", "eigen",
+                    "notebook", "pdf"]:
         r = ok(iso, command, "--help")
         assert f"usage: meshlap {command}" in r.stdout and "\nexample:\n  meshlap " in r.stdout
 
@@ -439,3 +477,310 @@ def test_progress_bar_on_a_terminal_only(iso, meshes):
     shown = b"".join(chunks).decode(errors="replace")
     assert "curvature: " in shown and "/3" in shown, shown
     assert out.decode().startswith("wrote ")  # stdout, piped, has the summary only
+
+
+# ---------------------------------------------------------------------------------------------
+# smooth, eigen and denoise, driven as a user would: a subprocess, files re-read and checked
+
+from meshlap import geometry, noise, operators, smoothing, spectral  # noqa: E402
+from meshlap._arrays import array_sha256  # noqa: E402
+from meshlap.cli import process  # noqa: E402
+from meshlap.topology import boundary_vertices  # noqa: E402
+
+
+@pytest.fixture
+def noisy(iso):
+    """A unit icosphere (642 vertices) with seeded noise of 0.3 × the mean edge length, and the
+    clean one it came from."""
+    V, F = shapes.sphere(radius=1.0, subdivisions=3)
+    W = noise.add_gaussian_noise(V, F, 0.3, seed=0, relative_to="edge")
+    path = iso["tmp"] / "noisy.obj"
+    save_mesh(path, W, F)
+    return path, V, F
+
+
+def curvature_variance(V, F):
+    return float(np.var(curv.mean_curvature(V, F, signed=True)))
+
+
+def mean_h2(V, F):
+    h2 = geometry.vertex_mean_squared_edge_length(V, F)
+    return float(h2[h2 > 0].mean())
+
+
+@pytest.mark.parametrize("method", ["explicit", "implicit", "taubin"])
+def test_smooth_lowers_the_curvature_variance_with_the_auto_step(iso, noisy, method):
+    src, _, _ = noisy
+    W, F = load_mesh(src)
+    out = iso["tmp"] / f"{method}.ply"
+    r = ok(iso, "smooth", src, out, "--method", method, "--json")
+    assert r.stderr == ""
+    summary = json.loads(r.stdout)
+    P, F2 = load_mesh(out)
+    np.testing.assert_array_equal(F2, F)
+    assert curvature_variance(P, F) < 0.8 * curvature_variance(W, F)
+    stable, h2 = smoothing.stable_step(W, F), mean_h2(W, F)
+    assert summary["stable_step"] == pytest.approx(stable, rel=1e-9)
+    assert summary["h2"] == pytest.approx(h2, rel=1e-12)
+    expected = {"explicit": 0.9 * stable, "implicit": h2,
+                "taubin": 0.9 * process.taubin_pair_limit() / 2 * stable}[method]
+    assert summary["lam"] == pytest.approx(expected, rel=1e-9)
+    assert summary["lam_over_stable"] == pytest.approx(expected / stable, rel=1e-9)
+    assert summary["lam_over_h2"] == pytest.approx(expected / h2, rel=1e-9)
+    if method == "taubin":
+        assert summary["mu"] == pytest.approx(-1.06 * summary["lam"], rel=1e-12)
+    if method == "implicit":  # the volume is kept by default
+        assert summary["volume_ratio"] == pytest.approx(1.0, abs=1e-9)
+    # the same run in the library gives the same mesh
+    run_it = {"explicit": lambda: smoothing.explicit(W, F, expected, 10),
+              "implicit": lambda: smoothing.implicit(W, F, expected, 10),
+              "taubin": lambda: smoothing.taubin(W, F, expected, -1.06 * expected, 10)}[method]
+    np.testing.assert_allclose(P, run_it(), rtol=0, atol=1e-12)
+
+
+def test_smooth_prints_the_step_as_multiples(iso, noisy):
+    src = noisy[0]
+    r = ok(iso, "smooth", src, iso["tmp"] / "s.obj", "--method", "explicit", "--iterations", "3")
+    line = r.stdout.strip()
+    assert line.startswith(f"wrote {iso['tmp'] / 's.obj'}: explicit smoothing (cotan), 3 "
+                           "iterations, λ = ")
+    assert "(auto): 0.9 × the stable step" in line and " h̄² (h̄² = " in line
+    assert r.stdout.count("\n") == 1
+
+
+def test_taubin_pair_limit_is_where_the_top_mode_stops_being_damped():
+    x = process.taubin_pair_limit()
+    r = process.TAUBIN_RATIO
+    pair = lambda x: (1 - x) * (1 - r * x)  # noqa: E731
+    assert pair(x) == pytest.approx(-1.0, abs=1e-12)
+    xs = np.linspace(0, x, 1001)
+    assert np.all(np.abs(pair(xs)) <= 1 + (1 + r) ** 2 / (4 * -r) + 1e-12)
+    assert abs(pair(1.01 * x)) > 1 and abs(pair(1.8)) > 2  # 0.9 × stable step itself explodes
+    assert 0.70 < x / 2 < 0.71
+
+
+def test_taubin_auto_step_keeps_a_fixed_operator_stable(iso, noisy):
+    """With the operator fixed the pair's factor is exact: 100 pairs at the auto step leave the
+    finest mode (eigenvalue μ_max) damped, and 1.2 × that step blows it up (with a warning)."""
+    src = noisy[0]
+    out = iso["tmp"] / "t.obj"
+    r = ok(iso, "smooth", src, out, "--method", "taubin", "--fixed-operator", "--iterations",
+           "100", "--json")
+    summary = json.loads(r.stdout)
+    assert summary["update"] is False
+    W, F = load_mesh(src)
+    assert np.abs(load_mesh(out)[0] - W).max() < np.ptp(W)
+    r = ok(iso, "smooth", src, iso["tmp"] / "t2.obj", "--method", "taubin", "--fixed-operator",
+           "--iterations", "100", "--lam", 1.2 * summary["lam"] / 0.9)
+    assert r.stderr.startswith("meshlap: warning: --lam: ") and r.stderr.count("\n") == 1
+    assert "beyond taubin smoothing's limit of 0.701 ×" in r.stderr
+    assert np.abs(load_mesh(iso["tmp"] / "t2.obj")[0] - W).max() > 10 * np.ptp(W)
+
+
+def test_smooth_fix_boundary_and_uniform_on_an_open_mesh(iso, meshes):
+    wavy = meshes[1]
+    V, F = load_mesh(wavy)
+    rim = boundary_vertices(F, len(V))
+    for method in ["explicit", "implicit", "taubin"]:
+        extra = [] if method == "implicit" else ["--laplacian", "uniform"]
+        out = iso["tmp"] / f"{method}.obj"
+        r = ok(iso, "smooth", wavy, out, "--method", method, "--fix-boundary", "--json", *extra)
+        summary = json.loads(r.stdout)
+        assert summary["fixed_vertices"] == rim.sum() == 44
+        assert summary["volume_ratio"] is None  # open: no enclosed volume
+        P = load_mesh(out)[0]
+        np.testing.assert_array_equal(P[rim], V[rim])
+        assert not np.allclose(P[~rim], V[~rim])
+        H0, H = (np.abs(curv.mean_curvature(X, F, signed=True))[~rim] for X in (V, P))
+        assert H.mean() < 0.9 * H0.mean()  # the waves flatten towards a minimal surface
+        if extra:  # λ dimensionless: no multiple of h̄²
+            assert summary["h2"] is None and summary["lam_over_h2"] is None
+            assert summary["stable_step"] >= 1.0
+
+
+def test_smooth_force_and_refusal(iso, noisy):
+    src = noisy[0]
+    out = iso["tmp"] / "s.obj"
+    ok(iso, "smooth", src, out, "--method", "implicit", "--iterations", "1")
+    before = out.read_bytes()
+    r = run(iso, "smooth", src, out, "--method", "implicit", "--iterations", "5")
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr == f"meshlap: {out}: exists; pass --force to overwrite it\n"
+    assert out.read_bytes() == before
+    ok(iso, "smooth", src, out, "--method", "implicit", "--iterations", "5", "--force")
+    assert out.read_bytes() != before
+    assert not [p for p in iso["tmp"].iterdir() if p.name.startswith(".")]  # no temporary left
+
+
+def red_and_blue(img):
+    """Pixels clearly red and clearly blue (a diverging map's two ends)."""
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    return ((r > b + 60) & (r > g + 30)).sum(), ((b > r + 60) & (b > g + 10)).sum()
+
+
+def test_eigen_npz_is_m_orthonormal_and_the_pngs_diverge_about_zero(iso, noisy):
+    src = noisy[0]
+    W, F = load_mesh(src)
+    out = iso["tmp"] / "eig.npz"
+    r = ok(iso, "eigen", src, "-k", "12", "-o", out, "--png-modes", "0,1,10", "--json")
+    summary = json.loads(r.stdout)
+    with np.load(out) as z:
+        lam, Phi, sha = z["lam"], z["Phi"], str(z["mesh_sha256"])
+        assert str(z["mass"]) == "voronoi"
+    assert sha == summary["mesh_sha256"] == array_sha256(W, F)
+    M = operators.mass_matrix(W, F)
+    np.testing.assert_allclose(Phi.T @ (M @ Phi), np.eye(12), rtol=0, atol=1e-10)
+    C = operators.cotan_matrix(W, F)
+    np.testing.assert_allclose(-C @ Phi, (M @ Phi) * lam, rtol=0, atol=1e-8 * lam.max())
+    assert np.all(np.diff(lam) >= 0) and abs(lam[0]) < 1e-10
+    assert summary["residual"] <= 1e-10 and summary["orthogonality"] <= 1e-10
+    lam_lib, _ = spectral.eigenbasis(W, F, 12)
+    np.testing.assert_allclose(lam, lam_lib, rtol=1e-10, atol=1e-12)
+    pngs = [iso["tmp"] / f"eig_mode{j}.png" for j in (0, 1, 10)]
+    assert summary["pngs"] == [str(p) for p in pngs]
+    for j, png in zip((0, 1, 10), pngs, strict=True):
+        img = assert_not_blank(png, min_colours=20)
+        red, blue = red_and_blue(img)
+        if j == 0:  # the constant: one colour, on the positive side
+            assert red > 1000 and blue < 0.05 * red
+        else:  # both signs, each over a good part of the sphere
+            assert min(red, blue) > 0.25 * max(red, blue)
+    r = run(iso, "eigen", src, "-k", "12", "-o", iso["tmp"] / "new.npz", "--png-modes", "1")
+    assert r.returncode == 2 and "new_mode1.png" not in r.stderr  # its own PNG is free ...
+    r = run(iso, "eigen", src, "-k", "12", "-o", out, "--png-modes", "1", "--force")
+    assert r.returncode == 0, r.stderr
+
+
+def test_eigen_refuses_an_existing_png_and_barycentric(iso, noisy):
+    src = noisy[0]
+    out = iso["tmp"] / "e.npz"
+    png = iso["tmp"] / "e_mode2.png"
+    png.write_bytes(b"old")
+    r = run(iso, "eigen", src, "-k", "4", "-o", out, "--png-modes", "2")
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr == f"meshlap: {png}: exists; pass --force to overwrite it\n"
+    assert not out.exists() and png.read_bytes() == b"old"
+    r = ok(iso, "eigen", src, "-k", "4", "-o", out, "--mass", "barycentric")
+    assert "4 eigenpairs of 642 vertices (barycentric mass)" in r.stdout
+    W, F = load_mesh(src)
+    M = operators.mass_matrix(W, F, mass="barycentric")
+    with np.load(out) as z:
+        np.testing.assert_allclose(z["Phi"].T @ (M @ z["Phi"]), np.eye(4), atol=1e-10)
+
+
+def test_commands_on_a_course_mesh_smooth_and_eigen(iso, course_mesh):
+    from conftest import MESH_DIR
+
+    V, F = course_mesh("curvatures/lilium_s.obj")  # open, 786 vertices
+    src = MESH_DIR / "curvatures" / "lilium_s.obj"
+    out = iso["tmp"] / "lilium.obj"
+    r = ok(iso, "smooth", src, out, "--method", "implicit", "--fix-boundary", "--json")
+    summary = json.loads(r.stdout)
+    assert summary["lam"] == pytest.approx(mean_h2(V, F), rel=1e-12)
+    P = load_mesh(out)[0]
+    rim = boundary_vertices(F, len(V))
+    np.testing.assert_array_equal(P[rim], V[rim])
+    inner = ~rim
+    assert curvature_variance(P, F) < curvature_variance(V, F)
+    assert np.isfinite(P).all() and not np.allclose(P[inner], V[inner])
+    npz = iso["tmp"] / "lilium.npz"
+    r = ok(iso, "eigen", src, "-k", "6", "-o", npz, "--png-modes", "3", "--json")
+    with np.load(npz) as z:
+        M = operators.mass_matrix(V, F)
+        np.testing.assert_allclose(z["Phi"].T @ (M @ z["Phi"]), np.eye(6), atol=1e-10)
+    assert_not_blank(iso["tmp"] / "lilium_mode3.png", min_colours=20)
+
+
+# denoise: the blind rule is section 7's (meshlap.denoise.blind_parameters / denoise)
+
+def _denoise_api():
+    from meshlap import denoise
+
+    if not (hasattr(denoise, "blind_parameters") and hasattr(denoise, "denoise")):
+        pytest.skip("meshlap.denoise.blind_parameters / denoise (section 7's blind rule) are not "
+                    "in this branch yet")
+    return denoise
+
+
+def test_denoise_without_the_blind_rule_is_one_line(iso, noisy, monkeypatch, capsys):
+    from meshlap import denoise
+
+    monkeypatch.delattr(denoise, "blind_parameters", raising=False)
+    out = iso["tmp"] / "d.obj"
+    assert cli.main(["denoise", str(noisy[0]), str(out), "--method", "sun2007"]) == 2
+    err = capsys.readouterr().err
+    assert err == ("meshlap: denoise: this meshlap has no meshlap.denoise.blind_parameters (the "
+                   "blind parameter rule of section 7); update meshlap\n")
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("method", process.DENOISE_METHODS)
+def test_denoise_blind_defaults_improve_a_noisy_sphere(iso, noisy, method):
+    denoise = _denoise_api()
+    src, V, F = noisy
+    W = load_mesh(src)[0]
+    out = iso["tmp"] / f"{method}.obj"
+    r = ok(iso, "denoise", src, out, "--method", method, "--json")
+    summary = json.loads(r.stdout)
+    blind = denoise.blind_parameters(W, F, method)
+    assert set(summary["parameters"]) == set(blind) == set(summary["blind"])
+    for key, value in blind.items():
+        assert summary["parameters"][key] == pytest.approx(process._plain(value))
+    P = load_mesh(out)[0]
+    np.testing.assert_allclose(P, denoise.denoise(W, F, method, **blind), rtol=0, atol=1e-12)
+    rms = lambda X: float(np.sqrt(np.mean(np.sum((X - V) ** 2, axis=1))))  # noqa: E731
+    assert rms(P) < rms(W)
+
+
+def test_denoise_set_overrides_one_parameter_and_refuses_unknown_ones(iso, noisy):
+    denoise = _denoise_api()
+    src, _, F = noisy
+    W = load_mesh(src)[0]
+    blind = denoise.blind_parameters(W, F, "sun2007")
+    name = sorted(blind)[0]
+    value = blind[name]
+    new = value + 1 if isinstance(value, (int, np.integer)) else float(value) * 0.5
+    out = iso["tmp"] / "d.obj"
+    r = ok(iso, "denoise", src, out, "--method", "sun2007", "--set", f"{name}={new!r}", "--json")
+    summary = json.loads(r.stdout)
+    assert summary["parameters"][name] == pytest.approx(new) and summary["given"] == [name]
+    assert f"given: {name}" in ok(iso, "denoise", src, out, "--method", "sun2007", "--set",
+                                 f"{name}={new!r}", "--force").stdout
+    r = run(iso, "denoise", src, iso["tmp"] / "e.obj", "--method", "sun2007", "--set",
+            "no_such=1")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    assert r.stderr.startswith("meshlap: --set: sun2007 has no parameter 'no_such'; its "
+                               "parameters: ")
+    assert not (iso["tmp"] / "e.obj").exists()
+
+
+def terminal_stderr(iso, *args):
+    """``(stdout, what stderr showed)`` of a run whose stderr is a terminal (a pty)."""
+    import pty
+
+    master, slave = pty.openpty()
+    proc = subprocess.Popen([sys.executable, "-m", "meshlap", *map(str, args)],
+                            stdout=subprocess.PIPE, stderr=slave, env=iso["env"])
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            data = os.read(master, 4096)
+        except OSError:  # the child closed the terminal
+            break
+        if not data:
+            break
+        chunks.append(data)
+    out, _ = proc.communicate(timeout=60)
+    os.close(master)
+    assert proc.returncode == 0
+    return out.decode(), b"".join(chunks).decode(errors="replace")
+
+
+def test_smooth_progress_bar_on_a_terminal_only(iso, noisy):
+    out, shown = terminal_stderr(iso, "smooth", noisy[0], iso["tmp"] / "p.obj", "--method",
+                                 "explicit", "--iterations", "7")
+    assert "explicit smoothing: " in shown and "/7" in shown, shown
+    assert out.startswith("wrote ")
+    r = ok(iso, "smooth", noisy[0], iso["tmp"] / "q.obj", "--method", "explicit")
+    assert r.stderr == ""  # piped: no bar

@@ -63,8 +63,9 @@ LAYERS = {
     "meshlap.report.plots": 13,
     "meshlap.cli._common": 20,
     "meshlap.cli.fields": 21,
-    "meshlap.cli": 22,
-    "meshlap.__main__": 23,
+    "meshlap.cli.process": 22,
+    "meshlap.cli": 23,
+    "meshlap.__main__": 24,
 }
 
 #: Libraries only the report machinery may import (the ``report`` extra).

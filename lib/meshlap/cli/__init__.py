@@ -1,18 +1,20 @@
-"""Command line: ``meshlap check|list|fetch|curvature|render|notebook|pdf`` (``python -m meshlap``).
+"""Command line: ``meshlap check|list|fetch|curvature|render|smooth|denoise|eigen|notebook|pdf``
+(``python -m meshlap``).
 
 Exit status: 0 on success; 2 on bad input (a missing, unreadable or empty mesh, an unknown name,
 a failed download, a wrong option or value, an output that exists without ``--force``, the
 ``report`` extra missing for a command that draws); 1 when a step fails for another reason (no
-OpenGL platform, a notebook cell raised); 130 on Ctrl-C. Errors are one line on stderr,
-``meshlap: <message>``, never a traceback; warnings (e.g. polygons triangulated on load) are one
-line each, ``meshlap: warning: <message>``. The commands that compute show a progress bar on
-stderr when it is a terminal and stay quiet when it is piped. Every output is written atomically
-(:func:`meshlap._files.atomic_write`) after all the computing succeeded, so a failed run leaves
-no file or the old one.
+OpenGL platform, a notebook cell raised, an eigenbasis failed its own check); 130 on Ctrl-C.
+Errors are one line on stderr, ``meshlap: <message>``, never a traceback; warnings (e.g.
+polygons triangulated on load) are one line each, ``meshlap: warning: <message>``. The commands
+that compute show a progress bar on stderr when it is a terminal and stay quiet when it is
+piped. Every output is written atomically (:func:`meshlap._files.atomic_write`) after all the
+computing succeeded, so a failed run leaves no file or the old one.
 
 The package: :mod:`meshlap.cli._common` (what every command shares: usage errors, output checks,
 the progress bar, loading a file or a name), :mod:`meshlap.cli.fields` (``curvature``,
-``render``), and this module (the parser, ``check|list|fetch|notebook|pdf``, :func:`main`).
+``render``), :mod:`meshlap.cli.process` (``smooth``, ``denoise``, ``eigen``), and this module
+(the parser, ``check|list|fetch|notebook|pdf``, :func:`main`).
 """
 
 from __future__ import annotations
@@ -24,10 +26,11 @@ import os
 import sys
 import warnings
 
-from meshlap.cli import fields
+from meshlap.cli import fields, process
 from meshlap.cli._common import (
     REPORT_MODULES,
     Parser,
+    StepFailed,
     UsageError,
     example,
     load_target,
@@ -100,8 +103,8 @@ def _cmd_pdf(args):
 def build_parser():
     """The argparse parser (exposed for documentation and tests)."""
     parser = Parser(
-        prog="meshlap", description="Curvature, rendering and checks of triangle meshes "
-        "(OBJ, PLY, OFF, STL, or a name from `meshlap list`).",
+        prog="meshlap", description="Curvature, smoothing, denoising, eigenbases, rendering and "
+        "checks of triangle meshes (OBJ, PLY, OFF, STL, or a name from `meshlap list`).",
         formatter_class=argparse.RawDescriptionHelpFormatter,
         epilog=example("meshlap curvature bunny.obj -o bunny_H.ply --png bunny_H.png",
                         "meshlap COMMAND --help"),
@@ -132,6 +135,7 @@ def build_parser():
     p.add_argument("--timeout", type=float, default=60.0, help="seconds (default 60)")
     p.set_defaults(func=_cmd_fetch)
     fields.add_commands(add)
+    process.add_commands(add)
 
     p = add("notebook", "run one report notebook headless (what make report does per section)",
             "meshlap notebook notebooks/01_uniform.py --quick")
@@ -152,8 +156,8 @@ def build_parser():
 
 
 def _step_errors():
-    """Errors of a failed step (exit 1): the pipeline's and the renderer's, when installed."""
-    found = []
+    """Errors of a failed step (exit 1): ours, the pipeline's and the renderer's, when installed."""
+    found = [StepFailed]
     for module, name in (("meshlap.report.pipeline", "PipelineError"),
                          ("meshlap.report.gl", "RenderError")):
         try:

@@ -20,6 +20,10 @@ class UsageError(ValueError):
     """A wrong option, value or output path; one line, exit status 2."""
 
 
+class StepFailed(Exception):
+    """A computing step failed for a reason other than bad input (exit status 1, one line)."""
+
+
 class Parser(argparse.ArgumentParser):
     """argparse with one-line errors (its default prints the whole usage block first)."""
 
@@ -92,6 +96,17 @@ class Progress:
         yield
         if self.bar is not None:
             self.bar.update(1)
+
+    def advance(self, label=None):
+        """One step done (for a library's per-iteration callback)."""
+        if self.bar is not None:
+            if label is not None:
+                self.bar.set_postfix_str(label)
+            self.bar.update(1)
+
+    @property
+    def shown(self):
+        return self.bar is not None
 
     def close(self):
         if self.bar is not None:
