@@ -454,12 +454,18 @@ def test_without_the_report_extra(iso, meshes):
     assert sorted(load_vertex_properties(out)) == ["mean_curvature", "quality"]
 
 
-def test_progress_bar_on_a_terminal_only(iso, meshes):
+def terminal_stderr(iso, *args, size=False):
+    """``(stdout, what stderr showed)`` of a run whose stderr is a terminal (a pty)."""
     import pty
 
     master, slave = pty.openpty()
-    proc = subprocess.Popen([sys.executable, "-m", "meshlap", "curvature", str(meshes[0]),
-                             "-o", str(iso["tmp"] / "p.ply")],
+    if size:  # a terminal of 24 x 100 characters (a bare pty reports 0 x 0)
+        import fcntl
+        import struct
+        import termios
+
+        fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))
+    proc = subprocess.Popen([sys.executable, "-m", "meshlap", *map(str, args)],
                             stdout=subprocess.PIPE, stderr=slave, env=iso["env"])
     os.close(slave)
     chunks = []
@@ -474,9 +480,13 @@ def test_progress_bar_on_a_terminal_only(iso, meshes):
     out, _ = proc.communicate(timeout=60)
     os.close(master)
     assert proc.returncode == 0
-    shown = b"".join(chunks).decode(errors="replace")
+    return out.decode(), b"".join(chunks).decode(errors="replace")
+
+
+def test_progress_bar_on_a_terminal_only(iso, meshes):
+    out, shown = terminal_stderr(iso, "curvature", meshes[0], "-o", iso["tmp"] / "p.ply")
     assert "curvature: " in shown and "/3" in shown, shown
-    assert out.decode().startswith("wrote ")  # stdout, piped, has the summary only
+    assert out.startswith("wrote ")  # stdout, piped, has the summary only
 
 
 # ---------------------------------------------------------------------------------------------
@@ -754,29 +764,6 @@ def test_denoise_set_overrides_one_parameter_and_refuses_unknown_ones(iso, noisy
     assert not (iso["tmp"] / "e.obj").exists()
 
 
-def terminal_stderr(iso, *args):
-    """``(stdout, what stderr showed)`` of a run whose stderr is a terminal (a pty)."""
-    import pty
-
-    master, slave = pty.openpty()
-    proc = subprocess.Popen([sys.executable, "-m", "meshlap", *map(str, args)],
-                            stdout=subprocess.PIPE, stderr=slave, env=iso["env"])
-    os.close(slave)
-    chunks = []
-    while True:
-        try:
-            data = os.read(master, 4096)
-        except OSError:  # the child closed the terminal
-            break
-        if not data:
-            break
-        chunks.append(data)
-    out, _ = proc.communicate(timeout=60)
-    os.close(master)
-    assert proc.returncode == 0
-    return out.decode(), b"".join(chunks).decode(errors="replace")
-
-
 def test_smooth_progress_bar_on_a_terminal_only(iso, noisy):
     out, shown = terminal_stderr(iso, "smooth", noisy[0], iso["tmp"] / "p.obj", "--method",
                                  "explicit", "--iterations", "7")
@@ -784,3 +771,15 @@ def test_smooth_progress_bar_on_a_terminal_only(iso, noisy):
     assert out.startswith("wrote ")
     r = ok(iso, "smooth", noisy[0], iso["tmp"] / "q.obj", "--method", "explicit")
     assert r.stderr == ""  # piped: no bar
+
+
+def test_eigen_shows_the_library_bar_on_a_terminal_only(iso):
+    V, F = shapes.sphere(subdivisions=4)  # 2562 vertices: sliced into bands, so a bar
+    src = iso["tmp"] / "s4.obj"
+    save_mesh(src, V, F)
+    out, shown = terminal_stderr(iso, "eigen", src, "-k", "60", "-o", iso["tmp"] / "a.npz",
+                                 size=True)
+    assert "eigenbasis bands" in shown, shown
+    assert out.startswith(f"wrote {iso['tmp'] / 'a.npz'}: 60 eigenpairs of 2562 vertices")
+    r = ok(iso, "eigen", src, "-k", "60", "-o", iso["tmp"] / "b.npz")
+    assert r.stderr == ""

@@ -76,7 +76,7 @@ class Progress:
 
     def __init__(self, total, desc):
         self.bar = None
-        if sys.stderr.isatty():
+        if total > 0 and sys.stderr.isatty():
             try:
                 from tqdm import tqdm
             except ImportError:  # the bar is a nicety, never a reason to fail
