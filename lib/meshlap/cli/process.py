@@ -12,10 +12,11 @@ Laplacian, so no fixed number fits every mesh; see :mod:`meshlap.smoothing`):
   λ ≈ 0.63 × stable_step. (0.9 × stable_step itself with that μ multiplies the top mode by −2.3
   a pair: it explodes.)
 * implicit: ``λ = h̄²`` (:data:`IMPLICIT_H2`, the mean squared edge length). A mode of ``−M⁻¹C``
-  eigenvalue μ is multiplied by ``1/(1 + λμ)`` a step: noise at the edge scale (μ ≈ 10/h̄²) by
-  about a tenth, a wave of length 2πh̄ (μ ≈ 1/h̄²) by a half, the shape (μ ≪ 1/h̄²) hardly.
-  Ten steps at λ = h̄² smooth about as much as ten explicit steps at 0.9 × the stable step on a
-  mesh whose stable step is ~h̄² (0.1–1 h̄² on the course meshes).
+  eigenvalue μ is multiplied by ``1/(1 + λμ)`` a step: the finest modes (μ_max = 7–19/h̄² on a
+  clean icosphere, grid and torus) by about a tenth, a wave of length 2πh̄ (μ ≈ 1/h̄²) by a
+  half, the shape (μ ≪ 1/h̄²) hardly. That is 4–10 × the explicit limit on clean meshes (the
+  stable step is 0.1–0.28 h̄² there) and more on noisy ones, whose worst triangles set μ_max
+  (0.029 h̄² on the tests' noisy sphere).
 
 With ``--laplacian uniform`` λ is dimensionless and ``stable_step`` ≥ 1; only the multiple of the
 stable step is printed then.
