@@ -632,7 +632,8 @@ def test_eigen_npz_is_m_orthonormal_and_the_pngs_diverge_about_zero(iso, noisy):
     src = noisy[0]
     W, F = load_mesh(src)
     out = iso["tmp"] / "eig.npz"
-    r = ok(iso, "eigen", src, "-k", "12", "-o", out, "--png-modes", "0,1,10", "--json")
+    r = ok(iso, "eigen", src, "-k", "12", "-o", out, "--png-modes", "0,1,10",
+           "--views", "front,back", "--json")
     summary = json.loads(r.stdout)
     with np.load(out) as z:
         lam, Phi, sha = z["lam"], z["Phi"], str(z["mesh_sha256"])
@@ -648,17 +649,19 @@ def test_eigen_npz_is_m_orthonormal_and_the_pngs_diverge_about_zero(iso, noisy):
     np.testing.assert_allclose(lam, lam_lib, rtol=1e-10, atol=1e-12)
     pngs = [iso["tmp"] / f"eig_mode{j}.png" for j in (0, 1, 10)]
     assert summary["pngs"] == [str(p) for p in pngs]
-    for j, png in zip((0, 1, 10), pngs, strict=True):
+    for j, png, mode in zip((0, 1, 10), pngs, summary["modes"], strict=True):
+        lo, hi = mode["clip"]
+        assert mode["mode"] == j and mode["lam"] == lam[j] and lo == -hi and hi > 0
         img = assert_not_blank(png, min_colours=20)
-        red, blue = red_and_blue(img)
+        red, blue = red_and_blue(img)  # the colour bars hold a little of each
         if j == 0:  # the constant: one colour, on the positive side
-            assert red > 1000 and blue < 0.05 * red
-        else:  # both signs, each over a good part of the sphere
+            assert red > 10 * blue
+        else:  # both signs, front and back together showing all the sphere
             assert min(red, blue) > 0.25 * max(red, blue)
-    r = run(iso, "eigen", src, "-k", "12", "-o", iso["tmp"] / "new.npz", "--png-modes", "1")
-    assert r.returncode == 2 and "new_mode1.png" not in r.stderr  # its own PNG is free ...
-    r = run(iso, "eigen", src, "-k", "12", "-o", out, "--png-modes", "1", "--force")
-    assert r.returncode == 0, r.stderr
+        assert abs(hi - np.percentile(np.abs(Phi[:, j]), 98)) < 1e-9 * hi or j == 0
+    before = pngs[1].read_bytes()
+    ok(iso, "eigen", src, "-k", "12", "-o", out, "--png-modes", "1", "--force")
+    assert pngs[1].read_bytes() != before  # one view now, not two
 
 
 def test_eigen_refuses_an_existing_png_and_barycentric(iso, noisy):

@@ -356,17 +356,19 @@ def _cmd_eigen(args):
         raise MeshError(f"{args.mesh}: {str(exc).removeprefix('V: ')}") from None
     residual, orthogonality = spectral.eigen_errors(V, F, lam, Phi, mass=args.mass)
     steps = Progress(len(pngs), "eigen PNGs")
+    shown = []
     try:
         if modes:
             from meshlap.report import figures
 
             for j, png in zip(modes, pngs, strict=True):
                 with steps.step(f"mode {j}"):
-                    figures.field_figure(
-                        [(V, F)], [Phi[:, j]], png, titles=[f"φ{j}, λ = {lam[j]:.4g}"],
-                        label=f"eigenvector φ{j} of −Cφ = λMφ, 1/length", views=views,
-                        cmap=args.cmap or "coolwarm", percentile=args.percentile,
-                        symmetric=True, ncols=len(views))
+                    title = f"φ{j}, λ = {lam[j]:.4g}"
+                    clip = figures.field_figure(
+                        [(V, F)], [Phi[:, j]], png, titles=[title], label="φ, 1/length",
+                        views=views, cmap=args.cmap or "coolwarm", percentile=args.percentile,
+                        symmetric=True, ncols=len(views))[title]
+                    shown.append({"mode": j, "lam": float(lam[j]), "png": png, "clip": clip})
     finally:
         steps.close()
     sha = array_sha256(V, F)
@@ -374,7 +376,7 @@ def _cmd_eigen(args):
     summary = {"mesh": args.mesh, "output": args.output, "k": args.k, "mass": args.mass,
                "vertices": len(V), "mesh_sha256": sha, "lam_min": float(lam[0]),
                "lam_max": float(lam[-1]), "residual": residual, "orthogonality": orthogonality,
-               "pngs": pngs}
+               "pngs": pngs, "modes": shown}
     png_text = f"; {', '.join(pngs)}" if pngs else ""
     print_summary(args, summary,
                   f"wrote {args.output}: {args.k} eigenpairs of {len(V)} vertices ({args.mass} "
