@@ -681,7 +681,7 @@ def test_eigen_refuses_an_existing_png_and_barycentric(iso, noisy):
         np.testing.assert_allclose(z["Phi"].T @ (M @ z["Phi"]), np.eye(4), atol=1e-10)
 
 
-def test_commands_on_a_course_mesh_smooth_and_eigen(iso, course_mesh):
+def test_commands_on_a_course_mesh_smooth_eigen_denoise(iso, course_mesh):
     from conftest import MESH_DIR
 
     V, F = course_mesh("curvatures/lilium_s.obj")  # open, 786 vertices
@@ -702,6 +702,13 @@ def test_commands_on_a_course_mesh_smooth_and_eigen(iso, course_mesh):
         M = operators.mass_matrix(V, F)
         np.testing.assert_allclose(z["Phi"].T @ (M @ z["Phi"]), np.eye(6), atol=1e-10)
     assert_not_blank(iso["tmp"] / "lilium_mode3.png", min_colours=20)
+    denoise = _denoise_api()
+    out = iso["tmp"] / "lilium_d.ply"
+    r = ok(iso, "denoise", src, out, "--method", "bilateral", "--json")
+    summary = json.loads(r.stdout)
+    assert summary["parameters"] == pytest.approx(denoise.blind_parameters(V, F, "bilateral"))
+    P2 = load_mesh(out)[0]
+    assert np.isfinite(P2).all() and 0 < summary["max_displacement"] < np.ptp(V)
 
 
 # denoise: the blind rule is section 7's (meshlap.denoise.blind_parameters / denoise)
@@ -750,20 +757,27 @@ def test_denoise_set_overrides_one_parameter_and_refuses_unknown_ones(iso, noisy
     src, _, F = noisy
     W = load_mesh(src)[0]
     blind = denoise.blind_parameters(W, F, "sun2007")
-    name = sorted(blind)[0]
-    value = blind[name]
-    new = value + 1 if isinstance(value, (int, np.integer)) else float(value) * 0.5
     out = iso["tmp"] / "d.obj"
-    r = ok(iso, "denoise", src, out, "--method", "sun2007", "--set", f"{name}={new!r}", "--json")
+    n1 = int(blind["normal_iterations"]) + 3
+    r = ok(iso, "denoise", src, out, "--method", "sun2007", "--set", f"normal_iterations={n1}",
+           "--set", "threshold=0.5", "--json")
     summary = json.loads(r.stdout)
-    assert summary["parameters"][name] == pytest.approx(new) and summary["given"] == [name]
-    assert f"given: {name}" in ok(iso, "denoise", src, out, "--method", "sun2007", "--set",
-                                 f"{name}={new!r}", "--force").stdout
-    r = run(iso, "denoise", src, iso["tmp"] / "e.obj", "--method", "sun2007", "--set",
-            "no_such=1")
-    assert r.returncode == 2 and r.stderr.count("\n") == 1
-    assert r.stderr.startswith("meshlap: --set: sun2007 has no parameter 'no_such'; its "
-                               "parameters: ")
+    assert summary["parameters"] == {"normal_iterations": n1, "threshold": 0.5}
+    assert summary["given"] == ["normal_iterations", "threshold"] and summary["blind"] == []
+    assert summary["defaults"] == {"vertex_iterations": 50, "ring": "vertex"}  # the paper's
+    np.testing.assert_allclose(load_mesh(out)[0], denoise.sun2007(
+        W, F, normal_iterations=n1, threshold=0.5), rtol=0, atol=1e-12)
+    line = ok(iso, "denoise", src, out, "--method", "sun2007", "--set", "threshold=0.5",
+              "--force").stdout
+    assert f"blind rule: normal_iterations = {blind['normal_iterations']}; given: threshold = " \
+           "0.5; the method's defaults: vertex_iterations = 50, ring = vertex" in line
+    for setting, message in [("no_such=1", "--set: unknown parameter 'no_such' for sun2007; "
+                                           "known: normal_iterations, ring, threshold"),
+                             ("threshold=2", "--set threshold=2: must be in [0, 1)")]:
+        r = run(iso, "denoise", src, iso["tmp"] / "e.obj", "--method", "sun2007", "--set",
+                setting)
+        assert r.returncode == 2 and r.stderr.count("\n") == 1 and r.stdout == ""
+        assert r.stderr.startswith(f"meshlap: {message}"), r.stderr
     assert not (iso["tmp"] / "e.obj").exists()
 
 

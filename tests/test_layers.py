@@ -48,6 +48,7 @@ LAYERS = {
     "meshlap.noise": 6,
     "meshlap.spectral": 6,
     "meshlap.smoothing": 6,
+    "meshlap.oracle": 5,
     "meshlap.denoise": 7,
     "meshlap.report": 10,
     "meshlap.report.results": 10,

@@ -264,40 +264,65 @@ def _plain(value):
     return value
 
 
+def _paper_defaults(module, method, chosen):
+    """The filter's own defaults that neither the blind rule nor --set chose (to print them)."""
+    import inspect
+
+    if method not in ("sun2007", "bilateral"):
+        return {}
+    fn = module.sun2007 if method == "sun2007" else module.bilateral_normal
+    return {name: p.default for name, p in inspect.signature(fn).parameters.items()
+            if p.kind is p.KEYWORD_ONLY and name not in chosen and name != "neighbours"}
+
+
+def _set_error(exc, given):
+    """A ValueError of the library about a --set value, as a --set error (else unchanged)."""
+    text = str(exc)
+    if text.startswith("params: "):
+        return UsageError(f"--set: {text.removeprefix('params: ')}")
+    name = text.partition(":")[0]
+    if name in given:
+        return UsageError(f"--set {name}={given[name]!r}: {text.partition(':')[2].strip()}")
+    return exc
+
+
 def _cmd_denoise(args):
     check_output(args.output, force=args.force, suffixes=MESH_SUFFIXES)
     blind_parameters, denoise = _denoise_api()
     import numpy as np
 
+    from meshlap import denoise as module
     from meshlap.mesh import save_mesh
 
     given = dict(args.set or [])
     V, F = load_target(args.input)
-    blind = dict(blind_parameters(V, F, args.method))
-    unknown = sorted(set(given) - set(blind))
-    if unknown:
-        raise UsageError(f"--set: {args.method} has no parameter {unknown[0]!r}; its parameters: "
-                         f"{', '.join(sorted(blind)) or 'none'}")
+    blind = {k: v for k, v in blind_parameters(V, F, args.method).items() if k not in given}
     params = {**blind, **given}
     steps = Progress(1, f"denoise ({args.method})")
     try:
         with steps.step(args.method):
             P = denoise(V, F, args.method, **params)
+    except ValueError as exc:
+        raise _set_error(exc, given) from None
     finally:
         steps.close()
     save_mesh(args.output, P, F)
     moved = float(np.linalg.norm(P - V, axis=1).max()) if len(V) else 0.0
     chosen = {k: _plain(v) for k, v in params.items()}
+    defaults = {k: _plain(v) for k, v in _paper_defaults(module, args.method, params).items()}
     summary = {"input": args.input, "output": args.output, "method": args.method,
-               "parameters": chosen, "blind": sorted(set(blind) - set(given)),
-               "given": sorted(given), "vertices": len(V), "max_displacement": moved}
-    shown = ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
-                      for k, v in chosen.items())
-    origin = "; ".join(x for x in (
-        f"blind rule: {', '.join(summary['blind'])}" if summary["blind"] else "",
-        f"given: {', '.join(summary['given'])}" if summary["given"] else "") if x)
-    print_summary(args, summary, f"wrote {args.output}: {args.method} denoising with {shown} "
-                                 f"({origin}); largest move {moved:.4g}")
+               "parameters": chosen, "blind": sorted(blind), "given": sorted(given),
+               "defaults": defaults, "vertices": len(V), "max_displacement": moved}
+
+    def listing(d):
+        return ", ".join(f"{k} = {v:.4g}" if isinstance(v, float) else f"{k} = {v}"
+                         for k, v in d.items())
+
+    parts = [f"blind rule: {listing(blind)}" if blind else "",
+             f"given: {listing(given)}" if given else "",
+             f"the method's defaults: {listing(defaults)}" if defaults else ""]
+    print_summary(args, summary, f"wrote {args.output}: {args.method} denoising; "
+                                 f"{'; '.join(x for x in parts if x)}; largest move {moved:.4g}")
     return 0
 
 
@@ -438,8 +463,10 @@ def add_commands(add):
                         "(Zheng et al. 2011); sun2007: Sun et al. 2007; spectral: a low-pass "
                         "filter in the Laplace–Beltrami eigenbasis")
     p.add_argument("--set", action="append", type=_set_arg, metavar="NAME=VALUE",
-                   help="override one parameter of the blind rule (repeatable); what each "
-                        "method takes is printed with every run, e.g. threshold=0.5")
+                   help="set one parameter instead of its blind or default value (repeatable): "
+                        "implicit lam, iterations; spectral k; sun2007 normal_iterations, "
+                        "threshold, vertex_iterations, ring; bilateral normal_iterations, "
+                        "sigma_s, sigma_c, vertex_iterations, ring. Every run prints them all")
     _common_options(p)
     p.set_defaults(func=_cmd_denoise)
 
