@@ -598,6 +598,7 @@ def test_smooth_fix_boundary_and_uniform_on_an_open_mesh(iso, meshes):
         summary = json.loads(r.stdout)
         assert summary["fixed_vertices"] == rim.sum() == 44
         assert summary["volume_ratio"] is None  # open: no enclosed volume
+        assert summary["preserve_volume"] is (False if method == "implicit" else None)
         P = load_mesh(out)[0]
         np.testing.assert_array_equal(P[rim], V[rim])
         assert not np.allclose(P[~rim], V[~rim])

@@ -215,7 +215,8 @@ def _cmd_smooth(args):
     summary = {
         "input": args.input, "output": args.output, "method": args.method,
         "laplacian": args.laplacian, "iterations": args.iterations, "update": update, **info,
-        "preserve_volume": bool(preserve) if args.method == "implicit" else None,
+        # the library does not rescale when vertices are fixed (they hold the scale)
+        "preserve_volume": bool(preserve and not n_fixed) if args.method == "implicit" else None,
         "fixed_vertices": n_fixed, "vertices": len(V), "max_displacement": moved,
         "volume_ratio": (enclosed_volume(P, F) / v0) if closed and v0 else None,
     }
