@@ -48,6 +48,7 @@ LAYERS = {
     "meshlap.noise": 6,
     "meshlap.spectral": 6,
     "meshlap.smoothing": 6,
+    "meshlap.oracle": 5,
     "meshlap.denoise": 7,
     "meshlap.report": 10,
     "meshlap.report.results": 10,
@@ -63,8 +64,9 @@ LAYERS = {
     "meshlap.report.plots": 13,
     "meshlap.cli._common": 20,
     "meshlap.cli.fields": 21,
-    "meshlap.cli": 22,
-    "meshlap.__main__": 23,
+    "meshlap.cli.process": 22,
+    "meshlap.cli": 23,
+    "meshlap.__main__": 24,
 }
 
 #: Libraries only the report machinery may import (the ``report`` extra).
