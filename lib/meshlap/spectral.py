@@ -10,20 +10,13 @@ is not a projection and need not improve with ``k``.
 How :func:`eigenbasis` computes the ``k`` smallest pairs
 --------------------------------------------------------
 * Small meshes (or ``k`` close to ``n``): one dense generalized solve (``scipy.linalg.eigh``).
-* Otherwise spectrum slicing. The spectrum is cut into bands ``[e_i, e_{i+1})`` of about
-  ``band_size`` eigenvalues each, placed with Weyl's law ``λ_k ≈ 4πk / area``. How many
-  eigenvalues lie below each edge ``e`` is *counted*, not guessed: by Sylvester's law of inertia
-  it is the number of negative pivots of an ``LDLᵀ`` factorisation of ``S − eM``
-  (:func:`eigenvalue_count`). Each band is then solved on its own by shift-invert ARPACK
-  (``eigsh``) around the band's centre, with one sparse factor of ``S − σM``
-  (:func:`meshlap.solvers.factor`; for the first band ``σ`` is slightly below 0, never 0) and
-  a window of the band's count plus a margin, widened until the band holds as many eigenvalues
-  as its inertia count says; a band that holds fewer is an error, so no eigenpair can go
-  missing unnoticed. An edge that falls on an eigenvalue (inside a multiplet, say) is moved to
-  the widest gap that both neighbouring windows cover and counted again, so no band edge cuts a
-  multiplet. Bands are independent: ``workers=2`` solves them in two processes. Pairs of
-  neighbouring bands whose ``M``-inner product exceeds the tolerance are made orthogonal by a
-  small Rayleigh–Ritz on those pairs.
+* Otherwise spectrum slicing (:mod:`meshlap.slicing`): shifts spread by Weyl's law, each
+  factored once as ``LDLᵀ``; the factor counts the eigenvalues below its shift (Sylvester's
+  inertia, :func:`eigenvalue_count`) and drives a shift-invert ARPACK call for the pairs
+  nearest it; between two shifts the pairs found must number the difference of the two counts,
+  or a band is added there, so no eigenpair can go missing unnoticed. Bands are independent:
+  ``workers=2`` solves them in two processes. Pairs of neighbouring bands whose ``M``-inner
+  product exceeds the tolerance are made orthogonal by a small Rayleigh–Ritz on those pairs.
 * Every result is checked: the relative residual ``‖Sφ − λMφ‖ / (‖Mφ‖ max(λ, λ₁*))`` (made
   independent of the mesh's units by ``λ₁* = 4π / area``, the Weyl scale of the first non-zero
   eigenvalue) and ``‖ΦᵀMΦ − I‖_max``; either above ``tol`` raises, with both numbers.
@@ -32,7 +25,7 @@ Why not ARPACK alone: one shift-invert ``eigsh`` call for ``k`` pairs orthogonal
 Lanczos vector against all earlier ones (BLAS-2) and restarts: its work grows like ``n k²``
 (1.5 s at k = 100, 94–167 s at k = 1000 on armadillo's 25k vertices, ``../shared/FINDINGS.md``).
 Slicing keeps each Krylov space the size of one band, so the work grows like ``n k b`` for
-bands of ``b`` pairs, plus two sparse factorisations a band; ``bench/spectral.py`` measures
+bands of ``b`` pairs, plus one sparse factorisation a band; ``bench/spectral.py`` measures
 both. (A block shift-invert Lanczos with Rayleigh–Ritz on the projected operator was tried in
 place of ARPACK per band: with blocks of 4–16 it needed 5–8 solves per converged pair at a
 residual of 1e-11, against ARPACK's ~2, and lost.)
@@ -41,9 +34,7 @@ residual of 1e-11, against ARPACK's ~2, and lost.)
 from __future__ import annotations
 
 import hashlib
-import math
 import os
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -51,7 +42,7 @@ import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from meshlap import operators, solvers
+from meshlap import operators, slicing, solvers
 from meshlap._arrays import array_sha256
 from meshlap._files import atomic_write
 from meshlap.errors import MeshError, plural
@@ -71,16 +62,8 @@ METHODS = ("auto", "dense", "slicing", "arpack")
 
 #: Up to this many vertices the dense generalized solver is used (it is then faster and exact).
 DENSE_MAX_N = 1500
-#: Eigenpairs per band (k = 200 on a 5k-vertex torus, one run: 40 took 6.9 s, 30 7.4 s, 50 8.2 s).
-BAND_SIZE = 40
 #: Bumped whenever the algorithm's output could change, so old cache files are not read.
-_CACHE_VERSION = 1
-#: ARPACK's convergence tolerance (relative, on the shift-inverted eigenvalues).
-_ARPACK_TOL = 0.0
-#: Krylov space size per wanted pair in each band's ARPACK call: 1.25 took a third of the
-#: time of the usual 2 for k = 200 on a 5k-vertex torus (fewer vectors to orthogonalise against
-#: outweigh more restarts), at the same residual.
-_NCV = 1.25
+_CACHE_VERSION = 2
 
 
 # --------------------------------------------------------------------------------------------
@@ -101,38 +84,6 @@ def _pencil(V, F, mass):
         )
     S = (-C).tocsc()
     return S, sp.csc_matrix(M), m
-
-
-def _lambda_scale(m):
-    """``4π / area``: Weyl's estimate of the first non-zero eigenvalue, the problem's unit."""
-    return 4.0 * np.pi / float(m.sum())
-
-
-def _inertia(A):
-    """Number of negative eigenvalues of the symmetric matrix ``A`` (Sylvester's law).
-
-    SuperLU in symmetric mode with a zero pivot threshold pivots on the diagonal only, so it
-    computes ``P A Pᵀ = L U`` with ``L`` unit lower triangular; for symmetric ``A`` that is
-    ``L D Lᵀ`` with ``D = diag(U)``, and ``A`` and ``D`` have the same inertia. The row and
-    column permutations are checked to be equal (a symmetric permutation); otherwise the count
-    would not be an inertia, and this raises.
-    """
-    lu = spla.splu(
-        sp.csc_matrix(A),
-        permc_spec="MMD_AT_PLUS_A",
-        diag_pivot_thresh=0.0,
-        options={"SymmetricMode": True},
-    )
-    if not np.array_equal(lu.perm_r, lu.perm_c):
-        raise RuntimeError("inertia: SuperLU pivoted off the diagonal; the count is not valid")
-    d = lu.U.diagonal()
-    if not np.all(np.isfinite(d)) or np.any(d == 0):
-        raise RuntimeError("inertia: a zero pivot (the shift is an eigenvalue)")
-    return int(np.count_nonzero(d < 0))
-
-
-def _count(S, M, x):
-    return _inertia(S - x * M)
 
 
 def eigenvalue_count(V, F, x, *, mass="voronoi"):
@@ -161,7 +112,7 @@ def eigenvalue_count(V, F, x, *, mass="voronoi"):
     """
     S, M, _ = _pencil(V, F, mass)
     try:
-        return _count(S, M, float(x))
+        return slicing.count_below(S, M, x)
     except RuntimeError as exc:
         raise ValueError(f"x: {x!r} cannot be counted ({exc}); move it slightly") from None
 
@@ -174,7 +125,7 @@ def _errors(S, M, m, lam, Phi):
     """Per-pair relative residuals and ``‖ΦᵀMΦ − I‖_max`` (see the module docstring)."""
     MPhi = Phi * m[:, None]
     R = S @ Phi - MPhi * lam
-    scale = np.maximum(np.abs(lam), _lambda_scale(m))
+    scale = np.maximum(np.abs(lam), slicing.weyl_scale(m))
     res = np.linalg.norm(R, axis=0) / (np.linalg.norm(MPhi, axis=0) * scale)
     G = Phi.T @ MPhi
     G[np.diag_indices_from(G)] -= 1.0
@@ -208,230 +159,6 @@ def _dense(S, m, k):
     A = S.toarray() * r[:, None] * r[None, :]
     lam, U = sla.eigh(A, subset_by_index=[0, k - 1], driver="evr")
     return lam, U * r[:, None]
-
-
-def _band_pairs(S, M, lo, hi, count, first, seed):
-    """Eigenpairs around the band ``[lo, hi)``: shift-invert ARPACK with one factor.
-
-    The shift is the band's centre (``lo``, slightly below 0, for the first band, whose window
-    is then one-sided). ARPACK returns the ``want`` eigenvalues nearest the shift; ``want`` is
-    the band's inertia count plus a margin, doubled until the band is covered. All pairs are
-    returned, also those just outside the band (an edge may move).
-    """
-    n = S.shape[0]
-    sigma = lo if first else 0.5 * (lo + hi)
-    fac = solvers.factor(S - sigma * M, method="splu")
-    op = spla.LinearOperator(S.shape, matvec=fac.solve, dtype=np.float64)
-    v0 = np.random.default_rng(seed).standard_normal(n)
-    want = min(n - 2, count + max(8, count // 5) if first else count + max(8, count // 3))
-    while True:
-        lam, X = spla.eigsh(S, want, M, sigma=sigma, OPinv=op, v0=v0, tol=_ARPACK_TOL,
-                            ncv=min(n - 1, max(int(_NCV * want) + 1, 20)))
-        if np.count_nonzero((lam >= lo) & (lam < hi)) >= count or want >= n - 2:
-            return lam, X, sigma
-        want = min(n - 2, 2 * want)
-
-
-_SHARED = {}
-
-
-def _init_worker(S, M, single_thread=False):
-    _SHARED["S"], _SHARED["M"] = S, M
-    if single_thread:
-        # Each worker runs one band: two workers with two BLAS threads each oversubscribe the
-        # cores, and OpenBLAS's spinning threads then cost 1.8x (k = 200, 5k-vertex torus).
-        from threadpoolctl import threadpool_limits
-
-        _SHARED["limits"] = threadpool_limits(limits=1, user_api="blas")
-
-
-def _band_job(args):
-    return _band_pairs(_SHARED["S"], _SHARED["M"], *args)
-
-
-def _count_job(x):
-    return _count_moving(_SHARED["S"], _SHARED["M"], x)
-
-
-def _progress(total, enabled):
-    if enabled is None:
-        enabled = sys.stderr.isatty() or "ipykernel" in sys.modules
-    if not enabled or total <= 1:
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc="eigenbasis bands", unit="band", file=sys.stderr,
-                leave=False)
-
-
-def _choose_edges(S, M, m, k, band_size, edges, pool_map):
-    """Band edges ``e_0 < … < e_B`` with their exact counts, ``count(e_B) >= k``."""
-    scale = _lambda_scale(m)
-    e0 = -1e-3 * scale  # slightly below 0, never 0 (S is singular)
-    c0 = _count(S, M, e0)
-    if c0 != 0:
-        raise RuntimeError(f"S − σM has {c0} negative pivots at σ < 0: S is not PSD")
-    xs = sorted(float(x) for x in edges if x > e0) if edges is not None else []
-    # The top edge: Weyl's law (N(x) ≈ x area / 4π), corrected from the count until it holds k.
-    top = max(xs[-1] * 1.01 if xs else 0.0, scale * (k + 0.5 * math.sqrt(k) + 2))
-    for _ in range(60):
-        c_top = _count_moving(S, M, top)
-        if c_top >= k:
-            break
-        top *= max(1.1, (k + 2) / c_top) if c_top else 2.0
-    else:
-        raise RuntimeError("could not find an edge with k eigenvalues below it")
-    if edges is None:
-        # Equal counts per band if the counting function were linear (Weyl).
-        B = max(1, math.ceil(c_top / band_size))
-        xs = [top * i / B for i in range(1, B)]
-    xs = [x for x in xs if x < top]
-    cs = list(pool_map(_count_job, xs)) if xs else []
-    return [e0, *xs, top], [0, *cs, c_top]
-
-
-def _count_moving(S, M, x):
-    """The count at ``x``, nudged upward by a hair if ``x`` is numerically an eigenvalue."""
-    for i in range(8):
-        y = x + abs(x) * 1e-9 * 10**i if i else x
-        try:
-            return _count(S, M, y)
-        except RuntimeError:
-            continue
-    raise RuntimeError(f"no countable shift near {x}")
-
-
-class _Pool:
-    """``map`` over bands: in this process, or in worker processes sharing S and M."""
-
-    def __init__(self, S, M, workers):
-        self.ex = None
-        if workers > 1:
-            import multiprocessing as mp
-            from concurrent.futures import ProcessPoolExecutor
-
-            # fork (Linux) shares S and M with the workers without pickling them and needs no
-            # `if __name__ == "__main__"` guard in the caller's script; spawn elsewhere.
-            method = "fork" if "fork" in mp.get_all_start_methods() else "spawn"
-            _init_worker(S, M)
-            self.ex = ProcessPoolExecutor(workers, mp_context=mp.get_context(method),
-                                          initializer=_init_worker, initargs=(S, M, True))
-        else:
-            _init_worker(S, M)
-
-    def map(self, fn, items):
-        return self.ex.map(fn, items) if self.ex is not None else map(fn, items)
-
-    def close(self):
-        if self.ex is not None:
-            self.ex.shutdown()
-        _SHARED.clear()
-
-
-def _one_band(S, M, m, k):
-    """Few pairs (``k <= band_size``): one shift below 0, then the count proves completeness.
-
-    ARPACK returns ``k`` plus a margin of pairs nearest ``σ < 0``; the edge goes in the widest
-    gap among those from index ``k − 1`` on, and the inertia count below it must equal the
-    number found below it. None when it does not (the caller then slices).
-    """
-    n = S.shape[0]
-    e0 = -1e-3 * _lambda_scale(m)
-    if _count(S, M, e0) != 0:
-        raise RuntimeError("S − σM has negative pivots at σ < 0: S is not PSD")
-    want = min(n - 2, k + max(4, k // 10))
-    fac = solvers.factor(S - e0 * M, method="splu")
-    op = spla.LinearOperator(S.shape, matvec=fac.solve, dtype=np.float64)
-    v0 = np.random.default_rng(0).standard_normal(n)
-    lam, X = spla.eigsh(S, want, M, sigma=e0, OPinv=op, v0=v0, tol=_ARPACK_TOL,
-                        ncv=min(n - 1, max(int(_NCV * want) + 1, 20)))
-    order = np.argsort(lam, kind="stable")
-    lam, X = lam[order], X[:, order]
-    tail = lam[k - 1 :]
-    if tail.size < 2:
-        return None
-    j = int(np.argmax(np.diff(tail)))
-    top = 0.5 * (tail[j] + tail[j + 1])
-    below = k + j  # found values below the edge
-    try:
-        counted = _count(S, M, top)
-    except RuntimeError:
-        return None
-    if counted != below:
-        return None
-    return lam[:k], X[:, :k]
-
-
-def _slicing(S, M, m, k, band_size, edges, progress, workers):
-    n = S.shape[0]
-    if edges is None and k + 2 * math.sqrt(k) + 2 <= band_size:
-        out = _one_band(S, M, m, k)
-        if out is not None:
-            return out
-    pool = _Pool(S, M, workers)
-    try:
-        es, cs = _choose_edges(S, M, m, k, band_size, edges, pool.map)
-        jobs = [(es[i], es[i + 1], cs[i + 1] - cs[i], i == 0, i) for i in range(len(es) - 1)]
-        bar = _progress(len(jobs), progress)
-        found = []  # per band: all pairs ARPACK returned (lam, X)
-        for res in pool.map(_band_job, [j for j in jobs if j[2] > 0]):
-            found.append(res)
-            if bar is not None:
-                bar.update()
-        if bar is not None:
-            bar.close()
-        empty = (np.empty(0), np.empty((n, 0)), 0.0)
-        it = iter(found)
-        found = [next(it) if j[2] > 0 else empty for j in jobs]
-        es, cs = _settle_edges(S, M, m, es, cs, found)
-    finally:
-        pool.close()
-    lams, Xs = [], []
-    for i, (lam, X, _) in enumerate(found):
-        inside = (lam >= es[i]) & (lam < es[i + 1])
-        if np.count_nonzero(inside) != cs[i + 1] - cs[i]:
-            raise RuntimeError(
-                f"band {i} [{es[i]:.6g}, {es[i + 1]:.6g}): found "
-                f"{np.count_nonzero(inside)} eigenvalues, inertia counts {cs[i + 1] - cs[i]}"
-            )
-        lams.append(lam[inside])
-        Xs.append(X[:, inside])
-    lam = np.concatenate(lams)
-    X = np.hstack(Xs)
-    order = np.argsort(lam, kind="stable")[:k]
-    return lam[order], X[:, order]
-
-
-def _settle_edges(S, M, m, es, cs, found):
-    """Move every interior edge that lies on (or within round-off of) a computed eigenvalue.
-
-    An edge on an eigenvalue (inside a multiplet, say) has an inertia count that need not match
-    the values on either side. Such an edge moves to the middle of the widest gap between the
-    values in the range that *both* neighbouring bands covered (ARPACK returns every eigenvalue
-    within its window around the shift, so there the two bands agree), and is counted again.
-    """
-    es, cs = list(es), list(cs)
-    for i in range(1, len(es) - 1):
-        (la, _, sa), (lb, _, sb) = found[i - 1], found[i]
-        if la.size == 0 or lb.size == 0:
-            continue
-        tie = 1e-7 * max(abs(es[i]), _lambda_scale(m))
-        near = np.abs(np.concatenate([la, lb]) - es[i]) <= tie
-        n_left = np.count_nonzero((la >= es[i - 1]) & (la < es[i]))
-        n_right = np.count_nonzero((lb >= es[i]) & (lb < es[i + 1]))
-        if not near.any() and n_left == cs[i] - cs[i - 1] and n_right == cs[i + 1] - cs[i]:
-            continue
-        # The overlap of the two windows: [σ_b − r_b, σ_a + r_a].
-        lo = max(sb - np.abs(lb - sb).max() * (1 - 1e-9), es[i - 1])
-        hi = min(sa + np.abs(la - sa).max() * (1 - 1e-9), es[i + 1])
-        if not lo < hi:
-            continue  # no overlap: the count check below will report the band
-        v = np.sort(la[(la > lo) & (la < hi)])
-        pts = np.concatenate([[lo], v, [hi]])
-        j = int(np.argmax(np.diff(pts)))
-        es[i] = 0.5 * (pts[j] + pts[j + 1])
-        cs[i] = _count_moving(S, M, es[i])
-    return es, cs
 
 
 def _orthogonalize_across(S, m, lam, Phi, G, tol):
@@ -495,7 +222,7 @@ def _save_npz(path, lam, Phi):
 
 
 def eigenbasis(V, F, k, *, mass="voronoi", tol=1e-10, cache=None, method="auto",
-               band_size=BAND_SIZE, edges=None, workers=1, progress=None):
+               band_size=slicing.BAND_SIZE, edges=None, workers=1, progress=None):
     """The ``k`` smallest eigenpairs of ``S φ = λ M φ``, checked.
 
     Parameters
@@ -519,8 +246,9 @@ def eigenbasis(V, F, k, *, mass="voronoi", tol=1e-10, cache=None, method="auto",
     band_size : int
         Target eigenpairs per band (slicing).
     edges : sequence of float, optional
-        Force interior band edges (in units of λ), e.g. through a multiplet in a test; the top
-        edge is still found by counting. An edge on an eigenvalue is moved into a gap.
+        Force the shifts above the first (in units of λ; each is counted and solved around),
+        e.g. through a multiplet in a test; the top is still found by counting. A shift on an
+        eigenvalue is moved into the gap beside it.
     workers : int
         Bands solved in this many processes (bands are independent; 1: in this process).
     progress : bool or None
@@ -582,7 +310,8 @@ def eigenbasis(V, F, k, *, mass="voronoi", tol=1e-10, cache=None, method="auto",
     elif method == "arpack":
         lam, Phi = _arpack_one_shift(S, M, m, k)
     else:
-        lam, Phi = _slicing(S, M, m, k, int(band_size), edges, progress, max(1, int(workers)))
+        lam, Phi = slicing.eigenpairs(S, M, k, band_size=band_size, shifts=edges,
+                                      progress=progress, workers=workers)
     res, orth, G = _errors(S, M, m, lam, Phi)
     if orth > tol:
         lam, Phi = _orthogonalize_across(S, m, lam, Phi, G, tol)
@@ -604,11 +333,11 @@ def eigenbasis(V, F, k, *, mass="voronoi", tol=1e-10, cache=None, method="auto",
 
 def _arpack_one_shift(S, M, m, k):
     """One shift-invert ``eigsh`` call at σ slightly below 0 (the reference; its cost ∝ n k²)."""
-    sigma = -1e-3 * _lambda_scale(m)
+    sigma = -1e-3 * slicing.weyl_scale(m)
     fac = solvers.factor(S - sigma * M, method="splu")
     op = spla.LinearOperator(S.shape, matvec=fac.solve, dtype=np.float64)
     v0 = np.random.default_rng(0).standard_normal(S.shape[0])
-    lam, X = spla.eigsh(S, k, M, sigma=sigma, OPinv=op, v0=v0, tol=_ARPACK_TOL)
+    lam, X = spla.eigsh(S, k, M, sigma=sigma, OPinv=op, v0=v0, tol=0.0)
     order = np.argsort(lam)
     return lam[order], X[:, order]
 

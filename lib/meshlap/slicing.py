@@ -1,0 +1,420 @@
+"""Spectrum slicing: the smallest eigenpairs of a symmetric pencil ``S φ = λ M φ``, complete.
+
+``S`` symmetric positive semi-definite and sparse (here ``−C``), ``M`` diagonal positive (the
+lumped mass). Shifts ``σ_0 < 0 < σ_1 < … < σ_{B−1}`` are spread below a top ``T`` that holds at
+least ``k`` eigenvalues, placed with Weyl's law ``N(λ) ≈ λ area / 4π`` so that each band holds
+about ``band_size`` pairs. Each shift is factored once, as ``LDLᵀ`` (:func:`_ldl`); that factor
+both *counts* the eigenvalues below the shift (Sylvester's law of inertia) and drives a
+shift-invert ARPACK call for the pairs nearest it (Ericsson & Ruhe 1980, "The spectral
+transformation Lanczos method"; the slicing with inertia checks is Grimes, Lewis & Simon 1994,
+"A shifted block Lanczos algorithm for solving sparse symmetric generalized eigenproblems").
+Between two shifts the pairs come from the upper part of the lower window and the lower part of
+the upper one, cut in the widest gap both windows certify, so no multiplet is cut and each pair
+is taken once; their number must equal the difference of the two counts (and up to ``T``,
+counted too). Where it does not, or two windows do not meet, a band is added between them and
+the check runs again: no eigenpair can go missing unnoticed. :mod:`meshlap.spectral` builds the
+pencil from a mesh and checks the result.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+import scipy.linalg as sla
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+__all__ = ["eigenpairs", "count_below", "weyl_scale", "BAND_SIZE"]
+
+#: Eigenpairs per band (k = 200 on a 5k-vertex torus, one run: 40 took 6.9 s, 30 7.4 s, 50 8.2 s).
+BAND_SIZE = 40
+#: ARPACK's convergence tolerance (relative, on the shift-inverted eigenvalues).
+_ARPACK_TOL = 1e-12
+#: Pairs whose relative residual (as :func:`eigen_errors` defines it) exceeds this after ARPACK
+#: are refined once (:func:`_polish`): a tenth of the default ``tol`` of :func:`eigenbasis`.
+_POLISH = 1e-11
+#: Krylov space size per wanted pair in each band's ARPACK call: 1.25 took a third of the
+#: time of the usual 2 for k = 200 on a 5k-vertex torus (fewer vectors to orthogonalise against
+#: outweigh more restarts), at the same residual.
+_NCV = 1.25
+
+
+def weyl_scale(m):
+    """``4π / area``: Weyl's estimate of the first non-zero eigenvalue, the problem's unit."""
+    return 4.0 * np.pi / float(m.sum())
+
+
+class _Band:
+    """The pairs found around one shift ``σ``, and the count of eigenvalues below ``σ``.
+
+    ``lam`` ascending with ``X`` its columns; ``count`` is exact (inertia). ``radius`` is the
+    distance below which every eigenvalue near ``σ`` is certified to be in ``lam`` (if ARPACK
+    found them all, which the counts check): ARPACK returns the ``want`` eigenvalues nearest
+    ``σ``, so all closer than the farthest one returned, minus a tie tolerance (a multiplet at
+    the window's rim may come back in part).
+    """
+
+    def __init__(self, sigma, count, lam, X, tie):
+        self.sigma, self.count, self.lam, self.X = sigma, count, lam, X
+        far = np.abs(lam - sigma).max() if lam.size else 0.0
+        self.radius = max(far - tie, 0.0)
+
+    @property
+    def up(self):
+        return self.sigma + self.radius
+
+    @property
+    def low(self):
+        return self.sigma - self.radius
+
+
+def _ldl(A):
+    """A factor of the symmetric ``A`` for solving, and its number of negative eigenvalues.
+
+    SuperLU in symmetric mode with a zero pivot threshold pivots on the diagonal only, so it
+    computes ``P A Pᵀ = L U`` with ``L`` unit lower triangular; for symmetric ``A`` that is
+    ``L D Lᵀ`` with ``D = diag(U)``, and ``A`` and ``D`` have the same inertia (Sylvester's
+    law). The row and column permutations are checked to be equal (a symmetric permutation);
+    otherwise the count would not be an inertia. The same factor serves the shift-invert
+    solves: one factorisation per shift for counting and solving (diagonal pivoting also keeps
+    the fill-in 40 % below SuperLU's default pivoting on armadillo: 1.42M against 2.42M
+    entries). ``(None, None)`` when a pivot is zero (the shift is an eigenvalue).
+    """
+    lu = spla.splu(
+        sp.csc_matrix(A),
+        permc_spec="MMD_AT_PLUS_A",
+        diag_pivot_thresh=0.0,
+        options={"SymmetricMode": True},
+    )
+    if not np.array_equal(lu.perm_r, lu.perm_c):
+        raise RuntimeError("inertia: SuperLU pivoted off the diagonal; the count is not valid")
+    d = lu.U.diagonal()
+    if not np.all(np.isfinite(d)) or np.any(d == 0):
+        return None, None
+    return lu, int(np.count_nonzero(d < 0))
+
+
+def _count(S, M, x):
+    """Number of eigenvalues below ``x`` (raises if ``x`` is numerically one)."""
+    lu, count = _ldl(S - x * M)
+    if lu is None:
+        raise RuntimeError("inertia: a zero pivot (the shift is an eigenvalue)")
+    return count
+
+
+def _count_moving(S, M, x):
+    """``(x', factor, count)`` at ``x`` nudged upward by a hair if ``x`` is an eigenvalue."""
+    for i in range(8):
+        y = x + abs(x) * 1e-9 * 10**i if i else x
+        lu, count = _ldl(S - y * M)
+        if lu is not None:
+            return y, lu, count
+    raise RuntimeError(f"no countable shift near {x}")
+
+
+def _tie(sigma, scale):
+    return 1e-7 * max(abs(sigma), scale)
+
+
+def _band(S, M, sigma, want, seed, scale):
+    """Shift-invert ARPACK around ``σ`` with the counting factor (see :func:`_ldl`).
+
+    A shift on (or within round-off of) an eigenvalue cannot be counted: it is moved to the
+    middle of the widest gap among the values found around it, and the band is solved again.
+    """
+    n = S.shape[0]
+    want = int(min(n - 2, max(want, 4)))
+    v0 = np.random.default_rng(seed).standard_normal(n)
+    for _ in range(4):
+        sigma, lu, count = _count_moving(S, M, sigma)
+        op = spla.LinearOperator(S.shape, matvec=lu.solve, dtype=np.float64)
+        lam, X = spla.eigsh(S, want, M, sigma=sigma, OPinv=op, v0=v0, tol=_ARPACK_TOL,
+                            ncv=min(n - 1, max(int(_NCV * want) + 1, 20)))
+        lam, X = _polish(S, M, sigma, lu, lam, X, scale)
+        tie = _tie(sigma, scale)
+        if not np.any(np.abs(lam - sigma) <= tie):
+            return _Band(sigma, count, lam, X, tie)
+        # Into the wider of the two gaps next to the values on σ.
+        on = np.abs(lam - sigma) <= tie
+        below, above = lam[lam < sigma - tie], lam[lam > sigma + tie]
+        lo, hi = lam[on].min(), lam[on].max()
+        gap_below = lo - below.max() if below.size else 0.0
+        gap_above = above.min() - hi if above.size else 0.0
+        sigma = lo - 0.5 * gap_below if gap_below > gap_above else hi + 0.5 * gap_above
+    raise RuntimeError(f"no shift near {sigma:.6g} away from an eigenvalue")
+
+
+def _polish(S, M, sigma, lu, lam, X, scale):
+    """Refine the pairs whose residual exceeds ``_POLISH``: one block shift-invert step with
+    iterative refinement, then Rayleigh–Ritz. Returns all pairs ascending.
+
+    The factor without pivoting that counts the shift (:func:`_ldl`) solves less accurately
+    than a pivoted one (relative residual 7e-11 against 1e-14 on armadillo at σ = 886), which
+    leaves a few of ARPACK's pairs at residuals up to 1e-10 (the 99th percentile was 7e-11 at
+    k = 1000 on armadillo). One step ``Y = (S − σM)⁻¹ M X``, each solve refined once, then
+    Rayleigh–Ritz on ``Y``, brings them to ~3e-13 (measured on a band of 55 there), for two
+    multi-column solves of just those pairs: cheaper than a second, pivoted factor.
+    """
+    m = M.diagonal()
+    MX = X * m[:, None]
+    R = S @ X - MX * lam
+    res = np.linalg.norm(R, axis=0) / (
+        np.linalg.norm(MX, axis=0) * np.maximum(np.abs(lam), scale))
+    bad = res > _POLISH
+    if bad.any():
+        A = S - sigma * M
+        B = MX[:, bad]
+        Y = lu.solve(B)
+        Y += lu.solve(B - A @ Y)
+        Ah = Y.T @ (S @ Y)
+        Bh = Y.T @ (Y * m[:, None])
+        w, Z = sla.eigh(0.5 * (Ah + Ah.T), 0.5 * (Bh + Bh.T))
+        lam, X = lam.copy(), X.copy()
+        lam[bad], X[:, bad] = w, Y @ Z
+    order = np.argsort(lam, kind="stable")
+    return lam[order], X[:, order]
+
+
+_SHARED = {}
+
+
+def _init_worker(S, M, single_thread=False):
+    _SHARED["S"], _SHARED["M"] = S, M
+    if single_thread:
+        # Each worker runs one band: two workers with two BLAS threads each oversubscribe the
+        # cores, and OpenBLAS's spinning threads then cost 1.8x (k = 200, 5k-vertex torus).
+        from threadpoolctl import threadpool_limits
+
+        _SHARED["limits"] = threadpool_limits(limits=1, user_api="blas")
+
+
+def _band_job(args):
+    return _band(_SHARED["S"], _SHARED["M"], *args)
+
+
+def _progress(total, enabled):
+    if enabled is None:
+        enabled = sys.stderr.isatty() or _in_notebook()
+    if not enabled or total <= 1:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc="eigenbasis bands", unit="band", file=sys.stderr,
+                leave=False)
+
+
+def _in_notebook():
+    """True in a Jupyter kernel (where tqdm draws a bar though stderr is not a terminal)."""
+    shell = sys.modules.get("IPython")
+    ip = shell.get_ipython() if shell is not None and hasattr(shell, "get_ipython") else None
+    return ip is not None and getattr(ip, "kernel", None) is not None
+
+
+class _Pool:
+    """``map`` over bands: in this process, or in worker processes sharing S and M."""
+
+    def __init__(self, S, M, workers):
+        self.ex = None
+        if workers > 1:
+            import multiprocessing as mp
+            from concurrent.futures import ProcessPoolExecutor
+
+            # fork (Linux) shares S and M with the workers without pickling them and needs no
+            # `if __name__ == "__main__"` guard in the caller's script; spawn elsewhere.
+            method = "fork" if "fork" in mp.get_all_start_methods() else "spawn"
+            _init_worker(S, M)
+            self.ex = ProcessPoolExecutor(workers, mp_context=mp.get_context(method),
+                                          initializer=_init_worker, initargs=(S, M, True))
+        else:
+            _init_worker(S, M)
+
+    def map(self, fn, items):
+        return self.ex.map(fn, items) if self.ex is not None else map(fn, items)
+
+    def close(self):
+        if self.ex is not None:
+            self.ex.shutdown()
+        _SHARED.clear()
+
+
+def _top(S, M, k, scale, at_least):
+    """A point ``T`` with ``count(T) >= k``, from Weyl's law ``N(x) ≈ x area / 4π``, counted."""
+    top = max(at_least * 1.01, scale * (k + 0.5 * math.sqrt(k) + 2))
+    for _ in range(60):
+        top, _, c_top = _count_moving(S, M, top)
+        if c_top >= k:
+            return top, c_top
+        top *= max(1.1, (k + 2) / c_top) if c_top else 2.0
+    raise RuntimeError("could not find an edge with k eigenvalues below it")
+
+
+def _want(density, below, above):
+    """Window size for a band reaching ``below`` under and ``above`` over its shift."""
+    return int(math.ceil(1.2 * density * (below + above))) + 6
+
+
+def _split(a, b):
+    """Where to cut between neighbouring bands ``a`` (lower shift) and ``b``, or None.
+
+    The cut lies where both windows are certified (``[b.low, a.up]``), in the widest gap
+    between the values there, so no multiplet is cut and each value is taken once.
+    """
+    lo, hi = max(b.low, a.sigma), min(a.up, b.sigma)
+    if not lo < hi:
+        return None
+    v = np.concatenate([a.lam, b.lam])
+    v = np.sort(v[(v > lo) & (v < hi)])
+    pts = np.concatenate([[lo], v, [hi]])
+    j = int(np.argmax(np.diff(pts)))
+    return 0.5 * (pts[j] + pts[j + 1])
+
+
+def _slicing(S, M, m, k, band_size, edges, progress, workers):
+    """The ``k`` smallest pairs by spectrum slicing, complete by inertia counts.
+
+    Shifts ``σ_0 < 0 < σ_1 < … < σ_{B−1} < T``. Each shift is factored once; the factor counts
+    the eigenvalues below it (inertia) and drives a shift-invert ARPACK call for the values
+    nearest it. Between two shifts the values come from the upper part of the lower band's
+    window and the lower part of the upper band's, cut in a gap both cover; their number must
+    equal the difference of the two counts (and up to ``T``, counted too, for the last band).
+    Where it does not, or the windows do not meet, a band is added in between and the check is
+    run again: an eigenpair cannot go missing unnoticed.
+    """
+    scale = weyl_scale(m)
+    e0 = -1e-3 * scale  # slightly below 0, never 0 (S is singular)
+    forced = sorted(float(x) for x in edges if x > e0) if edges is not None else []
+    if edges is None and k + 2 * math.sqrt(k) + 2 <= band_size:
+        out = _one_band(S, M, k, e0, scale)
+        if out is not None:
+            return out
+    top, c_top = _top(S, M, k, scale, forced[-1] if forced else 0.0)
+    forced = [x for x in forced if x < top]
+    density = c_top / top
+    if edges is None:
+        B = max(1, math.ceil(c_top / band_size))
+        h = top / (B - 0.5) if B > 1 else top
+        sigmas = [e0, *(j * h for j in range(1, B))]
+    else:
+        sigmas = [e0, *forced]
+    gaps = np.diff(sigmas)
+    reach = [*(0.5 * gaps), top - sigmas[-1]]
+    jobs = [(s, _want(density, reach[i - 1] if i else 0.0, reach[i]), i, scale)
+            for i, s in enumerate(sigmas)]
+    pool = _Pool(S, M, workers)
+    try:
+        bar = _progress(len(jobs), progress)
+        bands = []
+        for band in pool.map(_band_job, jobs):
+            bands.append(band)
+            if bar is not None:
+                bar.update()
+        if bar is not None:
+            bar.close()
+    finally:
+        pool.close()
+    if bands[0].count != 0:
+        raise RuntimeError(f"S − σM has {bands[0].count} negative pivots at σ < 0: S is not PSD")
+    return _assemble(S, M, k, bands, top, c_top, density, scale, len(jobs))
+
+
+def _assemble(S, M, k, bands, top, c_top, density, scale, seed):
+    """Check the bands' coverage against the counts, add bands where it fails, merge."""
+    for _ in range(4 * len(bands) + 8):
+        bands.sort(key=lambda b: b.sigma)
+        cuts, bad = [], None
+        for a, b in zip(bands[:-1], bands[1:], strict=True):
+            cut = _split(a, b)
+            if cut is None or (
+                np.count_nonzero((a.lam >= a.sigma) & (a.lam < cut))
+                + np.count_nonzero((b.lam >= cut) & (b.lam < b.sigma))
+                != b.count - a.count
+            ):
+                lo, hi = (a.up, b.low) if cut is None else (a.sigma, b.sigma)
+                bad = (0.5 * (lo + hi), max(hi - lo, 0.0), a.sigma, b.sigma)
+                break
+            cuts.append(cut)
+        if bad is None:
+            last = bands[-1]
+            found = np.count_nonzero((last.lam >= last.sigma) & (last.lam < top))
+            if last.up >= top and found == c_top - last.count:
+                break
+            lo = min(last.up, top)
+            bad = (0.5 * (lo + top), top - lo, last.sigma, top)
+        x, width, lo, hi = bad
+        x = min(max(x, lo + 0.01 * (hi - lo)), hi - 0.01 * (hi - lo))
+        seed += 1
+        bands.append(_band(S, M, x, _want(density, 0.5 * (hi - lo), 0.5 * (hi - lo)) + 8,
+                           seed, scale))
+    else:
+        raise RuntimeError("spectrum slicing: the bands' values never matched their counts")
+    lams, Xs = [], []
+    bounds = [bands[0].sigma, *cuts, top]
+    for band, lo, hi in zip(bands, bounds[:-1], bounds[1:], strict=True):
+        inside = (band.lam >= lo) & (band.lam < hi)
+        lams.append(band.lam[inside])
+        Xs.append(band.X[:, inside])
+    lam = np.concatenate(lams)
+    X = np.hstack(Xs)
+    if lam.size != c_top:
+        raise RuntimeError(f"spectrum slicing: {lam.size} eigenvalues found, {c_top} counted")
+    order = np.argsort(lam, kind="stable")[:k]
+    return lam[order], X[:, order]
+
+
+def _one_band(S, M, k, e0, scale):
+    """Few pairs (``k <= band_size``): one shift below 0, then the count proves completeness.
+
+    ARPACK returns ``k`` plus a margin of pairs nearest ``σ < 0``; the edge goes in the widest
+    gap among those from index ``k − 1`` on, and the inertia count below it must equal the
+    number found below it. None when it does not (the caller then slices).
+    """
+    n = S.shape[0]
+    band = _band(S, M, e0, k + max(4, k // 10), 0, scale)
+    if band.count != 0:
+        raise RuntimeError("S − σM has negative pivots at σ < 0: S is not PSD")
+    tail = band.lam[k - 1 :]
+    if tail.size < 2 or n < 3:
+        return None
+    j = int(np.argmax(np.diff(tail)))
+    top = 0.5 * (tail[j] + tail[j + 1])
+    lu, counted = _ldl(S - top * M)
+    if lu is None or counted != k + j or top > band.up:
+        return None
+    return band.lam[:k], band.X[:, :k]
+
+
+def count_below(S, M, x):
+    """Number of eigenvalues of ``S φ = λ M φ`` below ``x`` (raises RuntimeError on one)."""
+    return _count(S, M, float(x))
+
+
+def eigenpairs(S, M, k, *, band_size=BAND_SIZE, shifts=None, progress=None, workers=1):
+    """The ``k`` smallest pairs of ``S φ = λ M φ`` by spectrum slicing (see the module text).
+
+    Parameters
+    ----------
+    S : (n, n) sparse matrix
+        Symmetric positive semi-definite (CSC).
+    M : (n, n) sparse matrix
+        Diagonal with positive entries.
+    k : int
+        ``1 <= k < n − 1``.
+    band_size : int
+        Target pairs per band.
+    shifts : sequence of float, optional
+        Force the shifts above the first (a shift on an eigenvalue is moved beside it).
+    progress : bool or None
+        A tqdm bar over the bands; None: when stderr is a terminal or in a notebook.
+    workers : int
+        Bands solved in this many processes.
+
+    Returns
+    -------
+    lam : (k,) array, ascending
+    X : (n, k) array
+        Pairs from different bands are ``M``-orthogonal only up to the residuals over the gap;
+        the caller checks (and repairs) ``XᵀMX = I``.
+    """
+    return _slicing(S, M, M.diagonal(), k, int(band_size), shifts, progress, max(1, int(workers)))

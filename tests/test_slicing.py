@@ -1,0 +1,82 @@
+"""meshlap.slicing: spectrum slicing, complete by inertia counts, on small meshes whose full
+spectrum a dense solver gives independently."""
+
+import numpy as np
+import scipy.linalg as sla
+from meshlap import operators, shapes, slicing
+
+
+def _pencil(V, F):
+    C, M = operators.laplace_beltrami(V, F)
+    return (-C).tocsc(), M.tocsc()
+
+
+def _pairs(V, F, k):
+    S, M = _pencil(V, F)
+    return slicing.eigenpairs(S, M, k, band_size=12)
+
+
+def _agrees_with_dense(V, F, lam, X, k):
+    S, M = _pencil(V, F)
+    w = sla.eigh(S.toarray(), M.toarray(), eigvals_only=True)
+    np.testing.assert_allclose(lam, w[:k], rtol=1e-9, atol=1e-9)
+    m = M.diagonal()
+    R = S @ X - (X * m[:, None]) * lam
+    assert np.linalg.norm(R, axis=0).max() < 1e-8 * max(1.0, w[k])
+
+
+def test_count_below_equals_the_dense_count():
+    V, F = shapes.bumpy_cube(subdivisions=3)
+    S, M = _pencil(V, F)
+    w = sla.eigh(S.toarray(), M.toarray(), eigvals_only=True)
+    gaps = np.flatnonzero(np.diff(w) > 1e-3 * w[-1])  # between distinct eigenvalues (the cube's
+    # symmetry makes multiplets)
+    for x in (-1e-3, *(0.5 * (w[j] + w[j + 1]) for j in gaps[[2, 10, 30]])):
+        assert slicing.count_below(S, M, x) == np.count_nonzero(w < x)
+
+
+def test_slices_agree_with_dense():
+    V, F = shapes.bumpy_cube(subdivisions=3)
+    lam, X = _pairs(V, F, 60)
+    _agrees_with_dense(V, F, lam, X, 60)
+
+
+def test_windows_too_small_to_meet_are_filled_by_added_bands(monkeypatch):
+    """Windows that leave gaps between the shifts: the coverage check adds bands until every
+    interval holds as many values as the counts say."""
+    V, F = shapes.bumpy_cube(subdivisions=3)
+    k = 60
+    monkeypatch.setattr(slicing, "_want", lambda density, below, above: 4)
+    lam, Phi = _pairs(V, F, k)
+    _agrees_with_dense(V, F, lam, Phi, k)
+
+
+def test_an_eigenpair_a_band_dropped_is_noticed_and_recovered(monkeypatch):
+    """A band that silently loses a pair (as a misconverged Krylov run could): the counts
+    disagree with what was found, a band is added there, and the pair is found again."""
+    V, F = shapes.bumpy_cube(subdivisions=3)
+    k = 60
+    real = slicing._band
+    calls = []
+
+    def counted(S, M, sigma, want, seed, scale):
+        calls.append(sigma)
+        return real(S, M, sigma, want, seed, scale)
+
+    monkeypatch.setattr(slicing, "_band", counted)
+    _pairs(V, F, k)
+    plain = len(calls)
+    calls.clear()
+
+    def lossy(S, M, sigma, want, seed, scale):
+        band = counted(S, M, sigma, want, seed, scale)
+        if len(calls) == 3:  # the third band loses the pair nearest its shift
+            j = int(np.argmin(np.abs(band.lam - band.sigma)))
+            keep = np.arange(band.lam.size) != j
+            band.lam, band.X = band.lam[keep], band.X[:, keep]
+        return band
+
+    monkeypatch.setattr(slicing, "_band", lossy)
+    lam, Phi = _pairs(V, F, k)
+    assert len(calls) > plain  # the loss was noticed and a band added
+    _agrees_with_dense(V, F, lam, Phi, k)
