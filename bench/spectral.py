@@ -8,7 +8,9 @@ For each case (mesh:k) it computes the k smallest pairs of S φ = λ M φ (S = �
 * eigsh: SciPy ``eigsh`` shift-invert at σ = −10⁻³·4π/area with one SuperLU factor
   (``MMD_AT_PLUS_A``, symmetric mode), all k at once (``eigenbasis(method="arpack")``);
 * igl: ``igl.spectra.eigs(S, M, k, EIGS_TYPE_SM)`` (Spectra, shift-invert; its eigenvalues come
-  back offset by 2σ, so λ is recomputed here as the Rayleigh quotient of its eigenvectors).
+  back offset by 2σ, so λ is recomputed here as the Rayleigh quotient of its eigenvectors). It
+  stops at a residual near 1e-5, so meshlap is also run asked for that residual
+  (``tol=`` libigl's), which is the like-for-like ratio.
 Each run happens in a forked child process, one after the other, with a time cap; the child
 reports its wall time, its peak resident memory (``ru_maxrss`` of itself and its own workers),
 and the answer's quality, measured the same way for all: the largest relative residual
@@ -62,9 +64,10 @@ def _rayleigh(V, F, Phi):
     return np.einsum("ij,ij->j", Phi, -(C @ Phi)) / np.einsum("ij,ij->j", Phi, M @ Phi)
 
 
-def solve(method, V, F, k, workers):
+def solve(method, V, F, k, workers, tol=1e-10):
     if method == "meshlap":
-        return spectral.eigenbasis(V, F, k, method="slicing", workers=workers, progress=False)
+        return spectral.eigenbasis(V, F, k, method="slicing", workers=workers, progress=False,
+                                   tol=tol)
     if method == "eigsh":
         return spectral.eigenbasis(V, F, k, method="arpack", tol=1.0)  # checked below instead
     if method == "igl":
@@ -79,11 +82,11 @@ def solve(method, V, F, k, workers):
     raise ValueError(method)
 
 
-def _child(method, V, F, k, workers, conn):
+def _child(method, V, F, k, workers, tol, conn):
     try:
         base = _rss_mb()
         t0 = time.perf_counter()
-        lam, Phi = solve(method, V, F, k, workers)
+        lam, Phi = solve(method, V, F, k, workers, tol)
         wall = time.perf_counter() - t0
         res, orth = spectral.eigen_errors(V, F, lam, Phi)
         conn.send({"seconds": wall, "residual": res, "orthogonality": orth,
@@ -92,10 +95,10 @@ def _child(method, V, F, k, workers, conn):
         conn.send({"error": f"{type(exc).__name__}: {exc}"})
 
 
-def run(method, V, F, k, workers, cap):
+def run(method, V, F, k, workers, cap, tol=1e-10):
     ctx = mp.get_context("fork")
     a, b = ctx.Pipe(duplex=False)
-    p = ctx.Process(target=_child, args=(method, V, F, k, workers, b))
+    p = ctx.Process(target=_child, args=(method, V, F, k, workers, tol, b))
     t0 = time.perf_counter()
     p.start()
     out = a.recv() if a.poll(cap) else None
@@ -133,6 +136,13 @@ def main(argv=None):
         for m in methods:
             row[m] = run(m, V, F, k, args.workers, args.cap)
             print(f"  {name} k={k} {m}: {fmt_run(row[m])}", flush=True)
+        # libigl stops at a far larger residual than 1e-10: meshlap again, asked for libigl's.
+        igl_res = row.get("igl", {}).get("residual")
+        if "meshlap" in methods and igl_res and igl_res > 1e-10:
+            row["meshlap@igl"] = run("meshlap", V, F, k, args.workers, args.cap, tol=igl_res)
+            row["meshlap@igl"]["tol"] = igl_res
+            print(f"  {name} k={k} meshlap at tol {igl_res:.1e}: {fmt_run(row['meshlap@igl'])}",
+                  flush=True)
         ref = row.get("meshlap", {})
         for m in methods:
             if m != "meshlap" and ref.get("seconds") and row[m].get("lam") and ref.get("lam"):
@@ -143,10 +153,15 @@ def main(argv=None):
     meta["loadavg_end"] = [round(x, 2) for x in os.getloadavg()]
     print()
     print(table(rows, methods))
+    at = [r for r in rows if r.get("meshlap@igl", {}).get("seconds") and r["igl"].get("seconds")]
+    for r in at:
+        print(f"  {r['mesh']} k={r['k']}: at libigl's residual ({r['meshlap@igl']['tol']:.1e}) "
+              f"meshlap {r['meshlap@igl']['seconds']:.1f} s, igl/meshlap "
+              f"{r['igl']['seconds'] / r['meshlap@igl']['seconds']:.1f}")
     print(f"load average at the end: {meta['loadavg_end']}")
     for r in rows:
-        for m in methods:
-            r[m].pop("lam", None)
+        for m in [*methods, "meshlap@igl"]:
+            r.get(m, {}).pop("lam", None)
     write_text(HERE / "results" / "spectral.json",
                json.dumps({"meta": meta, "rows": rows}, indent=1) + "\n")
 

@@ -59,17 +59,17 @@ def test_an_eigenpair_a_band_dropped_is_noticed_and_recovered(monkeypatch):
     real = slicing._band
     calls = []
 
-    def counted(S, M, sigma, want, seed, scale):
+    def counted(S, M, sigma, *args):
         calls.append(sigma)
-        return real(S, M, sigma, want, seed, scale)
+        return real(S, M, sigma, *args)
 
     monkeypatch.setattr(slicing, "_band", counted)
     _pairs(V, F, k)
     plain = len(calls)
     calls.clear()
 
-    def lossy(S, M, sigma, want, seed, scale):
-        band = counted(S, M, sigma, want, seed, scale)
+    def lossy(S, M, sigma, *args):
+        band = counted(S, M, sigma, *args)
         if len(calls) == 3:  # the third band loses the pair nearest its shift
             j = int(np.argmin(np.abs(band.lam - band.sigma)))
             keep = np.arange(band.lam.size) != j

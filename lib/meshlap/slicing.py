@@ -30,11 +30,12 @@ __all__ = ["eigenpairs", "count_below", "weyl_scale", "BAND_SIZE"]
 
 #: Eigenpairs per band (k = 200 on a 5k-vertex torus, one run: 40 took 6.9 s, 30 7.4 s, 50 8.2 s).
 BAND_SIZE = 40
-#: ARPACK's convergence tolerance (relative, on the shift-inverted eigenvalues).
-_ARPACK_TOL = 1e-12
-#: Pairs whose relative residual (as :func:`eigen_errors` defines it) exceeds this after ARPACK
-#: are refined once (:func:`_polish`): a tenth of the default ``tol`` of :func:`eigenbasis`.
-_POLISH = 1e-11
+#: ARPACK's convergence tolerance (relative, on the shift-inverted eigenvalues), as a multiple
+#: of the residual asked for: the residual of the pencil is up to ~λ_max/λ times ARPACK's.
+_ARPACK_TOL = 1e-3
+#: Pairs whose relative residual (as :func:`meshlap.spectral.eigen_errors` defines it) exceeds
+#: this multiple of the residual asked for after ARPACK are refined once (:func:`_polish`).
+_POLISH = 0.1
 #: Krylov space size per wanted pair in each band's ARPACK call: 1.25 took a third of the
 #: time of the usual 2 for k = 200 on a 5k-vertex torus (fewer vectors to orthogonalise against
 #: outweigh more restarts), at the same residual.
@@ -118,7 +119,7 @@ def _tie(sigma, scale):
     return 1e-7 * max(abs(sigma), scale)
 
 
-def _band(S, M, sigma, want, seed, scale):
+def _band(S, M, sigma, want, seed, scale, tol):
     """Shift-invert ARPACK around ``σ`` with the counting factor (see :func:`_ldl`).
 
     A shift on (or within round-off of) an eigenvalue cannot be counted: it is moved to the
@@ -130,9 +131,9 @@ def _band(S, M, sigma, want, seed, scale):
     for _ in range(4):
         sigma, lu, count = _count_moving(S, M, sigma)
         op = spla.LinearOperator(S.shape, matvec=lu.solve, dtype=np.float64)
-        lam, X = spla.eigsh(S, want, M, sigma=sigma, OPinv=op, v0=v0, tol=_ARPACK_TOL,
+        lam, X = spla.eigsh(S, want, M, sigma=sigma, OPinv=op, v0=v0, tol=_ARPACK_TOL * tol,
                             ncv=min(n - 1, max(int(_NCV * want) + 1, 20)))
-        lam, X = _polish(S, M, sigma, lu, lam, X, scale)
+        lam, X = _polish(S, M, sigma, lu, lam, X, scale, _POLISH * tol)
         tie = _tie(sigma, scale)
         if not np.any(np.abs(lam - sigma) <= tie):
             return _Band(sigma, count, lam, X, tie)
@@ -146,8 +147,8 @@ def _band(S, M, sigma, want, seed, scale):
     raise RuntimeError(f"no shift near {sigma:.6g} away from an eigenvalue")
 
 
-def _polish(S, M, sigma, lu, lam, X, scale):
-    """Refine the pairs whose residual exceeds ``_POLISH``: one block shift-invert step with
+def _polish(S, M, sigma, lu, lam, X, scale, limit):
+    """Refine the pairs whose residual exceeds ``limit``: one block shift-invert step with
     iterative refinement, then Rayleigh–Ritz. Returns all pairs ascending.
 
     The factor without pivoting that counts the shift (:func:`_ldl`) solves less accurately
@@ -162,7 +163,7 @@ def _polish(S, M, sigma, lu, lam, X, scale):
     R = S @ X - MX * lam
     res = np.linalg.norm(R, axis=0) / (
         np.linalg.norm(MX, axis=0) * np.maximum(np.abs(lam), scale))
-    bad = res > _POLISH
+    bad = res > limit
     if bad.any():
         A = S - sigma * M
         B = MX[:, bad]
@@ -271,7 +272,7 @@ def _split(a, b):
     return 0.5 * (pts[j] + pts[j + 1])
 
 
-def _slicing(S, M, m, k, band_size, edges, progress, workers):
+def _slicing(S, M, m, k, band_size, edges, progress, workers, tol):
     """The ``k`` smallest pairs by spectrum slicing, complete by inertia counts.
 
     Shifts ``σ_0 < 0 < σ_1 < … < σ_{B−1} < T``. Each shift is factored once; the factor counts
@@ -286,21 +287,22 @@ def _slicing(S, M, m, k, band_size, edges, progress, workers):
     e0 = -1e-3 * scale  # slightly below 0, never 0 (S is singular)
     forced = sorted(float(x) for x in edges if x > e0) if edges is not None else []
     if edges is None and k + 2 * math.sqrt(k) + 2 <= band_size:
-        out = _one_band(S, M, k, e0, scale)
+        out = _one_band(S, M, k, e0, scale, tol)
         if out is not None:
             return out
     top, c_top = _top(S, M, k, scale, forced[-1] if forced else 0.0)
     forced = [x for x in forced if x < top]
     density = c_top / top
     if edges is None:
-        B = max(1, math.ceil(c_top / band_size))
+        # A multiple of the workers, so that the last round of bands keeps every worker busy.
+        B = workers * max(1, round(c_top / (band_size * workers)))
         h = top / (B - 0.5) if B > 1 else top
         sigmas = [e0, *(j * h for j in range(1, B))]
     else:
         sigmas = [e0, *forced]
     gaps = np.diff(sigmas)
     reach = [*(0.5 * gaps), top - sigmas[-1]]
-    jobs = [(s, _want(density, reach[i - 1] if i else 0.0, reach[i]), i, scale)
+    jobs = [(s, _want(density, reach[i - 1] if i else 0.0, reach[i]), i, scale, tol)
             for i, s in enumerate(sigmas)]
     pool = _Pool(S, M, workers)
     try:
@@ -316,10 +318,10 @@ def _slicing(S, M, m, k, band_size, edges, progress, workers):
         pool.close()
     if bands[0].count != 0:
         raise RuntimeError(f"S − σM has {bands[0].count} negative pivots at σ < 0: S is not PSD")
-    return _assemble(S, M, k, bands, top, c_top, density, scale, len(jobs))
+    return _assemble(S, M, k, bands, top, c_top, density, scale, tol, len(jobs))
 
 
-def _assemble(S, M, k, bands, top, c_top, density, scale, seed):
+def _assemble(S, M, k, bands, top, c_top, density, scale, tol, seed):
     """Check the bands' coverage against the counts, add bands where it fails, merge."""
     for _ in range(4 * len(bands) + 8):
         bands.sort(key=lambda b: b.sigma)
@@ -346,7 +348,7 @@ def _assemble(S, M, k, bands, top, c_top, density, scale, seed):
         x = min(max(x, lo + 0.01 * (hi - lo)), hi - 0.01 * (hi - lo))
         seed += 1
         bands.append(_band(S, M, x, _want(density, 0.5 * (hi - lo), 0.5 * (hi - lo)) + 8,
-                           seed, scale))
+                           seed, scale, tol))
     else:
         raise RuntimeError("spectrum slicing: the bands' values never matched their counts")
     lams, Xs = [], []
@@ -363,7 +365,7 @@ def _assemble(S, M, k, bands, top, c_top, density, scale, seed):
     return lam[order], X[:, order]
 
 
-def _one_band(S, M, k, e0, scale):
+def _one_band(S, M, k, e0, scale, tol):
     """Few pairs (``k <= band_size``): one shift below 0, then the count proves completeness.
 
     ARPACK returns ``k`` plus a margin of pairs nearest ``σ < 0``; the edge goes in the widest
@@ -371,7 +373,7 @@ def _one_band(S, M, k, e0, scale):
     number found below it. None when it does not (the caller then slices).
     """
     n = S.shape[0]
-    band = _band(S, M, e0, k + max(4, k // 10), 0, scale)
+    band = _band(S, M, e0, k + max(4, k // 10), 0, scale, tol)
     if band.count != 0:
         raise RuntimeError("S − σM has negative pivots at σ < 0: S is not PSD")
     tail = band.lam[k - 1 :]
@@ -390,7 +392,8 @@ def count_below(S, M, x):
     return _count(S, M, float(x))
 
 
-def eigenpairs(S, M, k, *, band_size=BAND_SIZE, shifts=None, progress=None, workers=1):
+def eigenpairs(S, M, k, *, tol=1e-10, band_size=BAND_SIZE, shifts=None, progress=None,
+               workers=1):
     """The ``k`` smallest pairs of ``S φ = λ M φ`` by spectrum slicing (see the module text).
 
     Parameters
@@ -401,6 +404,9 @@ def eigenpairs(S, M, k, *, band_size=BAND_SIZE, shifts=None, progress=None, work
         Diagonal with positive entries.
     k : int
         ``1 <= k < n − 1``.
+    tol : float
+        The relative residual aimed at (ARPACK converges to ``1e-3 tol``; pairs left above
+        ``tol / 10`` are refined once). The caller checks it.
     band_size : int
         Target pairs per band.
     shifts : sequence of float, optional
@@ -417,4 +423,5 @@ def eigenpairs(S, M, k, *, band_size=BAND_SIZE, shifts=None, progress=None, work
         Pairs from different bands are ``M``-orthogonal only up to the residuals over the gap;
         the caller checks (and repairs) ``XᵀMX = I``.
     """
-    return _slicing(S, M, M.diagonal(), k, int(band_size), shifts, progress, max(1, int(workers)))
+    return _slicing(S, M, M.diagonal(), k, int(band_size), shifts, progress,
+                    max(1, int(workers)), float(tol))

@@ -310,7 +310,7 @@ def eigenbasis(V, F, k, *, mass="voronoi", tol=1e-10, cache=None, method="auto",
     elif method == "arpack":
         lam, Phi = _arpack_one_shift(S, M, m, k)
     else:
-        lam, Phi = slicing.eigenpairs(S, M, k, band_size=band_size, shifts=edges,
+        lam, Phi = slicing.eigenpairs(S, M, k, tol=tol, band_size=band_size, shifts=edges,
                                       progress=progress, workers=workers)
     res, orth, G = _errors(S, M, m, lam, Phi)
     if orth > tol:
