@@ -230,6 +230,64 @@ def test_cached_pattern_is_identical(name):
     assert (cotan_matrix(V, F, pattern=pattern) != cotan_matrix(V, F)).nnz == 0
 
 
+def _reference_pattern(F, n):
+    """The pattern the slow, obvious way: np.unique of the edge keys, COO -> CSR."""
+    a, b = F[:, [1, 2, 0]].T.ravel(), F[:, [2, 0, 1]].T.ravel()
+    lo, hi = np.minimum(a, b), np.maximum(a, b)
+    keys, inverse = np.unique(lo * n + hi, return_inverse=True)
+    ei, ej = keys // n, keys % n
+    real = ei != ej
+    remap = np.where(real, np.cumsum(real) - 1, real.sum())
+    ei, ej = ei[real], ej[real]
+    S = sp.coo_matrix(
+        (np.ones(2 * ei.size + n), (np.r_[ei, ej, np.arange(n)], np.r_[ej, ei, np.arange(n)])),
+        shape=(n, n),
+    ).tocsr()
+    S.sort_indices()
+    return S, ei, ej, remap[inverse]
+
+
+@pytest.mark.parametrize("case", ["torus", "delaunay", "shuffled", "non-manifold", "loops"])
+def test_pattern_equals_a_reference_construction(case):
+    rng = np.random.default_rng(8)
+    V, F = torus(nu=40, nv=17) if case in ("torus", "shuffled") else jittered_delaunay(k=12)
+    if case == "shuffled":  # faces in random order, vertices relabelled, corners rotated
+        perm = rng.permutation(len(V))
+        F = perm[F][rng.permutation(len(F))][:, [1, 2, 0]]
+        V = V[np.argsort(perm)]
+    if case == "non-manifold":  # a third and fourth face on some edges, some flipped
+        F = np.vstack([F, F[:9, [1, 0, 2]], F[3:6]])
+    if case == "loops":  # faces repeating an index (their "edge" (i, i) is discarded)
+        F = np.vstack([F, [[0, 0, 5], [7, 3, 7], [2, 2, 2]]])
+    n = len(V) + 2  # two isolated vertices
+    p = cotan_pattern(F, n)
+    S, ei, ej, corner_edge = _reference_pattern(F, n)
+    np.testing.assert_array_equal(p.indptr, S.indptr)
+    np.testing.assert_array_equal(p.indices, S.indices)
+    np.testing.assert_array_equal(p.edge_i, ei)
+    np.testing.assert_array_equal(p.edge_j, ej)
+    np.testing.assert_array_equal(p.corner_edge, corner_edge)
+    cols = np.asarray(p.indices)
+    rows = np.repeat(np.arange(n), np.diff(p.indptr))
+    np.testing.assert_array_equal(rows[p.upper], ei)
+    np.testing.assert_array_equal(cols[p.upper], ej)
+    np.testing.assert_array_equal(rows[p.lower], ej)
+    np.testing.assert_array_equal(cols[p.lower], ei)
+    np.testing.assert_array_equal(cols[p.diag], np.arange(n))
+    # the lazily built gather matrices sum exactly as the first call's bincount does
+    Vn = np.vstack([V, [[9.0, 9.0, 9.0], [8.0, 9.0, 9.0]]]) + 0.05 * rng.normal(size=(n, 3))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DegenerateFaceWarning)
+        first = laplace_beltrami(Vn, F, pattern=p)  # bincount path
+        assert "edge_corners" not in p.__dict__
+        again = laplace_beltrami(Vn, F, pattern=p)  # gather-matrix path
+        fresh = laplace_beltrami(Vn, F)
+    assert "edge_corners" in p.__dict__ and "vertex_corners" in p.__dict__
+    for X, Y in ((first, again), (first, fresh)):
+        np.testing.assert_array_equal(X[0].data, Y[0].data)
+        np.testing.assert_array_equal(X[1].diagonal(), Y[1].diagonal())
+
+
 # ---------------------------------------------------------------------------------------------
 # degenerate input
 

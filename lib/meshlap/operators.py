@@ -21,9 +21,10 @@ its weights differ from ``−C`` wherever the mesh is not intrinsically Delaunay
 
 Speed
 -----
-The sparsity pattern depends only on the faces. :func:`cotan_pattern` computes it once (one sort
-of the ``3m`` corner edges) together with where every edge weight lands in the CSR ``data``
-array, as two constant sparse "gather" matrices (corners → edges, corners → vertices). Each later
+The sparsity pattern depends only on the faces. :func:`cotan_pattern` computes it once (a
+counting sort of the ``3m`` corner edges, O(m + n)) together with where every edge weight lands
+in the CSR ``data`` array; from its second use on, two constant sparse "gather" matrices
+(corners → edges, corners → vertices) replace ``np.bincount`` for the sums. Each later
 assembly for new vertex positions (``pattern=``) is then one pass over the faces in cache-sized
 blocks (cotangents from dot and cross products, no trigonometry; the Voronoi areas from the same
 per-face terms), two sparse matrix-vector products, one gather and one row reduction, with no
@@ -34,7 +35,8 @@ COO → CSR conversion and no sort. At 1M faces that rebuild takes ~0.2× the ti
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
@@ -42,7 +44,6 @@ import scipy.sparse as sp
 from meshlap._arrays import diagonal_matrix, safe_divide
 from meshlap.errors import DegenerateFaceWarning
 from meshlap.geometry import BLOCK, face_blocks
-from meshlap.topology import edge_keys
 from meshlap.validation import check_choice, check_count, check_faces, check_vertices, validate
 
 __all__ = [
@@ -99,10 +100,19 @@ class CotanPattern:
         The edge behind every entry of ``data``; ``n_edges`` at the diagonal entries.
     edge_corners : (e + 1, 3m) scipy.sparse.csr_matrix
         ``½`` at ``(corner_edge[c], c)``: ``edge_corners @ cot`` sums the half cotangents of
-        each edge (row ``e`` collects the discarded corners).
+        each edge (row ``e`` collects the discarded corners), corners in ascending order, so in
+        the same order as ``np.bincount(corner_edge, ½ cot)`` (bit for bit). Built on first use.
     vertex_corners : (n, 3m) scipy.sparse.csr_matrix
         ``1`` at ``(faces_t.flat[c], c)``: ``vertex_corners @ x`` sums a per-corner quantity
         at each vertex, in the same order as ``np.bincount(faces_t.ravel(), x)`` (bit for bit).
+        Built on first use.
+
+    Notes
+    -----
+    The two gather matrices cost about as much to build as the rest of the pattern, and pay
+    off only when the pattern is used again: the first assembly through a pattern (every call
+    without ``pattern=``) sums with ``np.bincount`` instead, and the second builds them. Both
+    ways add the same terms in the same order, so the values are identical.
     """
 
     n: int
@@ -116,8 +126,32 @@ class CotanPattern:
     lower: np.ndarray
     diag: np.ndarray
     slot_edge: np.ndarray
-    edge_corners: sp.csr_matrix
-    vertex_corners: sp.csr_matrix
+    _uses: list = field(default_factory=lambda: [0], repr=False)
+
+    @cached_property
+    def edge_corners(self):
+        return _corner_gather(self.corner_edge, self.n_edges + 1, 0.5)
+
+    @cached_property
+    def vertex_corners(self):
+        return _corner_gather(self.faces_t.ravel(), self.n, 1.0)
+
+    def _sums(self, cot, corner):
+        """Per-edge ``½ Σ cot`` (e + 1,) and per-vertex ``Σ corner`` (n,) (None if ``corner`` is).
+
+        The first call sums with ``np.bincount``; later calls (a rebuild) with the gather
+        matrices, built then: a sparse product streams its index once where ``bincount`` also
+        scans it for its range, 3-4× faster for the 3m corners.
+        """
+        self._uses[0] += 1
+        if self._uses[0] == 1:
+            w = np.bincount(self.corner_edge, np.multiply(cot.ravel(), 0.5),
+                            minlength=self.n_edges + 1)
+            v = None if corner is None else np.bincount(
+                self.faces_t.ravel(), corner.ravel(), minlength=self.n)
+            return w, v
+        w = self.edge_corners @ cot.ravel()
+        return w, None if corner is None else self.vertex_corners @ corner.ravel()
 
     @property
     def n_edges(self):
@@ -160,31 +194,34 @@ def cotan_pattern(F, n):
 
     Notes
     -----
-    One ``argsort`` of the ``3m`` keys ``min(i,j)·n + max(i,j)`` of the corner edges finds the
-    unique edges; the CSR rows are then laid out directly as [entries left of the diagonal,
-    diagonal, entries right of it], which keeps the columns sorted without a COO → CSR pass. The
-    pattern handles boundaries, non-manifold edges and inconsistent orientation (edges are
-    undirected). libigl and gpytoolbox rebuild the pattern on every call.
+    The ``3m`` corner edges ``(min(i,j), max(i,j))`` are sorted in O(m + n) (a counting sort by
+    the smaller index, then each short row sorted by the larger one, :func:`_sort_pairs`; as
+    Eigen's ``setFromTriplets`` does for libigl) to find the unique edges; the CSR rows are then
+    laid out directly as [entries left of the diagonal, diagonal, entries right of it], which
+    keeps the columns sorted without a COO → CSR pass. The gather matrices a rebuild uses are
+    built on the pattern's second use (see :class:`CotanPattern`). The pattern handles
+    boundaries, non-manifold edges and inconsistent orientation (edges are undirected). libigl
+    and gpytoolbox rebuild the pattern on every call.
     """
     n = check_count(n)
     F = check_faces(F, n)
     m = F.shape[0]
+    c = 3 * m
     Ft = np.ascontiguousarray(F.T)
     # The edge opposite corner k joins corners k+1 and k+2.
-    a = Ft[[1, 2, 0]].ravel()
-    b = Ft[[2, 0, 1]].ravel()
-    key = edge_keys(a, b, n)
-    lo = key // n
-    hi = key - lo * n
-    order = np.argsort(key)
-    skey = np.take(key, order)
-    first = np.empty(skey.size, dtype=bool)
+    a = Ft[_NEXT].ravel()
+    b = Ft[_PREV].ravel()
+    lo = np.minimum(a, b)
+    hi = np.maximum(a, b)
+    order, col, row_start = _sort_pairs(lo, hi, n)
+    first = np.empty(c, dtype=bool)
     first[:1] = True
-    np.not_equal(skey[1:], skey[:-1], out=first[1:])
+    np.not_equal(col[1:], col[:-1], out=first[1:])
+    first[row_start] = True  # a new row starts a new edge even if its first column repeats
     edge_id = np.cumsum(first) - 1
-    at = np.take(order, np.flatnonzero(first))
-    edge_i = np.take(lo, at)
-    edge_j = np.take(hi, at)
+    at = np.flatnonzero(first)
+    edge_j = col.take(at).astype(np.int64)
+    edge_i = lo.take(order.take(at))
     # A face repeating a vertex index has an "edge" (i, i): it belongs to no edge and would
     # collide with the diagonal, so it goes to a trash bin past the last edge.
     loop = edge_i == edge_j
@@ -196,7 +233,7 @@ def cotan_pattern(F, n):
         edge_i = edge_i[keep]
         edge_j = edge_j[keep]
     e = edge_i.size
-    corner_edge = np.empty(3 * m, dtype=np.intp)
+    corner_edge = np.empty(c, dtype=np.intp)
     corner_edge[order] = edge_id
 
     n_up = np.bincount(edge_i, minlength=n)  # entries right of the diagonal, per row
@@ -205,22 +242,24 @@ def cotan_pattern(F, n):
     np.cumsum(n_lo + n_up + 1, out=indptr[1:])
     diag = indptr[:-1] + n_lo
     # Edges are sorted by (i, j): those of row i are contiguous and already in column order.
-    up_start = np.zeros(n, dtype=np.int64)
-    np.cumsum(n_up[:-1], out=up_start[1:])
+    up_start = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(n_up, out=up_start[1:])
     ar = np.arange(e, dtype=np.int64)
-    upper = diag[edge_i] + 1 + (ar - up_start[edge_i])
+    shift = diag + 1
+    shift -= up_start[:-1]
+    upper = shift[edge_i]
+    upper += ar
     # Row j's left entries are the edges (i, j) sorted by i: a stable sort of the (i-sorted)
     # edges by j. Transposing a CSR matrix is that counting sort, in O(e + n).
-    by_j = sp.csr_matrix((ar + 1, edge_j, np.r_[0, np.cumsum(n_up)]), shape=(n, n)).tocsc()
+    by_j = sp.csr_matrix((ar + 1, edge_j, up_start), shape=(n, n)).tocsc()
     lo_order = by_j.data - 1  # edges in (j, i) order
-    lo_start = np.zeros(n, dtype=np.int64)
-    np.cumsum(n_lo[:-1], out=lo_start[1:])
+    # entry k of by_j (column j) goes to slot indptr[j] + (k - by_j.indptr[j]) of row j
+    shift = indptr[:-1] - by_j.indptr[:-1]
     lower = np.empty(e, dtype=np.int64)
-    jj = edge_j[lo_order]
-    lower[lo_order] = indptr[jj] + (ar - lo_start[jj])
+    lower[lo_order] = np.repeat(shift, n_lo) + ar
 
     nnz = int(indptr[-1])
-    idx_dtype = np.int32 if max(nnz, n) < np.iinfo(np.int32).max else np.int64
+    idx_dtype = _index_dtype(max(nnz, n))
     indices = np.empty(nnz, dtype=idx_dtype)
     indices[upper] = edge_j
     indices[lower] = edge_i
@@ -233,42 +272,34 @@ def cotan_pattern(F, n):
     slot_edge[upper] = ar
     slot_edge[lower] = ar
     slot_edge[diag] = e
-    # Scatter-adds as sparse matrix-vector products: csr_matvec streams its index once and
-    # writes each output once, 3-4x faster than np.bincount over the same 3m corners (which
-    # also re-scans the index for its min and max on every call).
-    if loop.any():
-        edge_corners = _corner_gather(corner_edge, e + 1, 0.5)
-    else:
-        # "order" already lists the corners grouped by edge, edges ascending.
-        starts = np.flatnonzero(first)
-        c_dtype = _index_dtype(3 * m)
-        edge_corners = sp.csr_matrix(
-            (
-                np.full(3 * m, 0.5),
-                order.astype(c_dtype),
-                np.r_[starts, 3 * m, 3 * m].astype(c_dtype),
-            ),
-            shape=(e + 1, 3 * m),
-        )
-    vertex_corners = _corner_gather(Ft.ravel(), n, 1.0)
     _readonly(Ft, indptr, indices, corner_edge, edge_i, edge_j, upper, lower, diag, slot_edge)
-    for S in (edge_corners, vertex_corners):
-        _readonly(S.data, S.indices, S.indptr)
     return CotanPattern(
-        n,
-        Ft,
-        indptr,
-        indices,
-        corner_edge,
-        edge_i,
-        edge_j,
-        upper,
-        lower,
-        diag,
-        slot_edge,
-        edge_corners,
-        vertex_corners,
+        n, Ft, indptr, indices, corner_edge, edge_i, edge_j, upper, lower, diag, slot_edge
     )
+
+
+def _sort_pairs(lo, hi, n):
+    """The corner edges sorted by ``(lo, hi)`` in O(c + n), without a comparison sort of keys.
+
+    Returns ``(order, hi[order], row_start)``: the corners in sorted order, their ``hi``, and
+    where each non-empty ``lo`` group starts in it. A counting sort by ``lo`` (scipy's CSR → CSC
+    transpose of the one-entry-per-row matrix), then the short rows (about six corners each on
+    a mesh) sorted by ``hi`` in place (``sort_indices``): 2× faster than one ``argsort`` of the
+    int64 keys ``lo·n + hi`` on a regular torus, and on a mesh whose faces come in random order
+    (where ``argsort`` takes twice as long again, 0.4 s at 1M faces). The order among corners of
+    the same edge is arbitrary; nothing depends on it (the gather matrices are rebuilt from
+    ``corner_edge`` in ascending corner order).
+    """
+    c = lo.size
+    dt = _index_dtype(max(c, n) + 1)
+    by_lo = sp.csr_matrix(
+        (np.arange(c, dtype=dt), lo.astype(dt), np.arange(c + 1, dtype=dt)), shape=(c, n)
+    ).tocsc()
+    order = by_lo.data
+    rows = sp.csr_matrix((order, hi.take(order).astype(dt), by_lo.indptr), shape=(n, n))
+    rows.sort_indices()
+    starts = rows.indptr[:-1]
+    return rows.data, rows.indices, starts[starts < c]
 
 
 def _corner_gather(target, rows, value):
@@ -283,6 +314,7 @@ def _corner_gather(target, rows, value):
     A = sp.csr_matrix(
         (np.full(c, value), target.astype(dt), np.arange(c + 1, dtype=dt)), shape=(c, rows)
     ).tocsc()
+    _readonly(A.data, A.indices, A.indptr)
     return sp.csr_matrix((A.data, A.indices, A.indptr), shape=(rows, c))
 
 
@@ -480,16 +512,17 @@ def face_cotangents(V, F, *, clamp=None):
 # assembly
 
 
-def _fill_cotan(pattern, cot):
-    """CSR matrix C from corner-major cotangents (3, m)."""
-    w = pattern.edge_corners @ cot.ravel()  # C_ij = ½ Σ cot, per edge
+def _fill_cotan(pattern, cot, corner=None):
+    """CSR matrix C from corner-major cotangents (3, m), and the vertex sums of ``corner``."""
+    w, v = pattern._sums(cot, corner)  # C_ij = ½ Σ cot, per edge
     w[-1] = 0.0  # the discarded corners; the diagonal entries read it below
     data = w.take(pattern.slot_edge)
     # Rows are contiguous in data and the diagonal entries hold 0: a row's sum is one
     # sequential reduction.
     if pattern.n:
         data[pattern.diag] = -np.add.reduceat(data, pattern.indptr[:-1])
-    return pattern.matrix(data)
+    C = pattern.matrix(data)
+    return C if corner is None else (C, v)
 
 
 def _mesh(V, F, pattern):
@@ -615,9 +648,8 @@ def laplace_beltrami(V, F, *, mass="voronoi", clamp=None, pattern=None):
     cot, corner, bad = _face_terms(V, pattern.faces_t, mass=mass, compare=compare)
     cot_c, n_clamped = _clamped(cot, clamp)
     _warn_degenerate(bad, n_clamped, clamp)
-    C = _fill_cotan(pattern, cot_c)
-    M = diagonal_matrix(pattern.vertex_corners @ corner.ravel())
-    return C, M
+    C, area = _fill_cotan(pattern, cot_c, corner)
+    return C, diagonal_matrix(area)
 
 
 def inverse_mass(M):
