@@ -8,6 +8,7 @@ from hypothesis.extra import numpy as hnp
 from meshlap import shapes
 from meshlap.errors import MeshError
 from meshlap.topology import (
+    adjacency_matrix,
     boundary_edges,
     edge_faces,
     edges,
@@ -15,6 +16,7 @@ from meshlap.topology import (
     face_adjacency,
     face_edges,
     halfedges,
+    sort_edge_pairs,
     vertex_fan_counts,
 )
 
@@ -45,6 +47,34 @@ def test_edges_matches_row_unique_reference(F):
     np.testing.assert_array_equal(E, E_ref)
     np.testing.assert_array_equal(c, c_ref)
     np.testing.assert_array_equal(edges(F), E_ref)
+
+
+@FAST
+@given(face_arrays(30, 40), st.integers(0, 3))
+def test_adjacency_matrix_matches_edge_list_reference(F, extra):
+    # any faces (repeated indices, non-manifold edges), and isolated vertices past the last
+    n = int(F.max()) + 1 + extra
+    E = edges(F)
+    E = E[E[:, 0] != E[:, 1]]
+    ref = np.zeros((n, n))
+    ref[E[:, 0], E[:, 1]] = ref[E[:, 1], E[:, 0]] = 1.0
+    A = adjacency_matrix(F, n)
+    assert A.has_sorted_indices and A.dtype == np.float64
+    np.testing.assert_array_equal(A.toarray(), ref)
+    assert A.nnz == 2 * len(E)  # no stored zeros
+
+
+@FAST
+@given(face_arrays(30, 60))
+def test_sort_edge_pairs_sorts_lexicographically(F):
+    lo, hi = np.sort(F[:, :2], axis=1).T
+    n = int(F.max()) + 1
+    order, col, row_start = sort_edge_pairs(lo, hi, n)
+    key = lo * n + hi
+    np.testing.assert_array_equal(key[order], np.sort(key))
+    np.testing.assert_array_equal(np.sort(order), np.arange(lo.size))
+    np.testing.assert_array_equal(col, hi[order])
+    np.testing.assert_array_equal(row_start, np.flatnonzero(np.r_[True, np.diff(lo[order]) != 0]))
 
 
 def test_indices_too_large_for_edge_keys_are_refused():

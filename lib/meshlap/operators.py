@@ -44,6 +44,7 @@ import scipy.sparse as sp
 from meshlap._arrays import diagonal_matrix, safe_divide
 from meshlap.errors import DegenerateFaceWarning
 from meshlap.geometry import BLOCK, face_blocks
+from meshlap.topology import _index_dtype, sort_edge_pairs
 from meshlap.validation import check_choice, check_count, check_faces, check_vertices, validate
 
 __all__ = [
@@ -195,7 +196,8 @@ def cotan_pattern(F, n):
     Notes
     -----
     The ``3m`` corner edges ``(min(i,j), max(i,j))`` are sorted in O(m + n) (a counting sort by
-    the smaller index, then each short row sorted by the larger one, :func:`_sort_pairs`; as
+    the smaller index, then each short row sorted by the larger one,
+    :func:`meshlap.topology.sort_edge_pairs`; as
     Eigen's ``setFromTriplets`` does for libigl) to find the unique edges; the CSR rows are then
     laid out directly as [entries left of the diagonal, diagonal, entries right of it], which
     keeps the columns sorted without a COO → CSR pass. The gather matrices a rebuild uses are
@@ -213,7 +215,7 @@ def cotan_pattern(F, n):
     b = Ft[_PREV].ravel()
     lo = np.minimum(a, b)
     hi = np.maximum(a, b)
-    order, col, row_start = _sort_pairs(lo, hi, n)
+    order, col, row_start = sort_edge_pairs(lo, hi, n)
     first = np.empty(c, dtype=bool)
     first[:1] = True
     np.not_equal(col[1:], col[:-1], out=first[1:])
@@ -278,30 +280,6 @@ def cotan_pattern(F, n):
     )
 
 
-def _sort_pairs(lo, hi, n):
-    """The corner edges sorted by ``(lo, hi)`` in O(c + n), without a comparison sort of keys.
-
-    Returns ``(order, hi[order], row_start)``: the corners in sorted order, their ``hi``, and
-    where each non-empty ``lo`` group starts in it. A counting sort by ``lo`` (scipy's CSR → CSC
-    transpose of the one-entry-per-row matrix), then the short rows (about six corners each on
-    a mesh) sorted by ``hi`` in place (``sort_indices``): 2× faster than one ``argsort`` of the
-    int64 keys ``lo·n + hi`` on a regular torus, and on a mesh whose faces come in random order
-    (where ``argsort`` takes twice as long again, 0.4 s at 1M faces). The order among corners of
-    the same edge is arbitrary; nothing depends on it (the gather matrices are rebuilt from
-    ``corner_edge`` in ascending corner order).
-    """
-    c = lo.size
-    dt = _index_dtype(max(c, n) + 1)
-    by_lo = sp.csr_matrix(
-        (np.arange(c, dtype=dt), lo.astype(dt), np.arange(c + 1, dtype=dt)), shape=(c, n)
-    ).tocsc()
-    order = by_lo.data
-    rows = sp.csr_matrix((order, hi.take(order).astype(dt), by_lo.indptr), shape=(n, n))
-    rows.sort_indices()
-    starts = rows.indptr[:-1]
-    return rows.data, rows.indices, starts[starts < c]
-
-
 def _corner_gather(target, rows, value):
     """``(rows, c)`` CSR matrix with ``value`` at ``(target[k], k)``, columns ascending per row.
 
@@ -316,10 +294,6 @@ def _corner_gather(target, rows, value):
     ).tocsc()
     _readonly(A.data, A.indices, A.indptr)
     return sp.csr_matrix((A.data, A.indices, A.indptr), shape=(rows, c))
-
-
-def _index_dtype(maxval):
-    return np.int32 if maxval < np.iinfo(np.int32).max else np.int64
 
 
 _PATTERN_MISMATCH = "pattern: built for different faces or a different vertex count"

@@ -173,6 +173,7 @@ class _Flow:
         self.log = _DegenerateLog(name)
         self.iteration = 0
         self.calls = 0
+        self._step_matrices = {}
         if laplacian == "uniform":
             # L_u P = D⁻¹(A P) − P depends on the faces only: no refresh, and no cotangent
             # pattern to build (its sort would cost more than the whole run).
@@ -208,6 +209,33 @@ class _Flow:
             return WP - (P if self._self is None else P * self._self)
         return (C @ P) * minv[:, None]
 
+    def advance(self, P, lam):
+        """``P + λ L P``. With the operator held, one product with the step matrix
+        ``S_λ = I + λL`` (fixed and area-less rows the identity), built once per λ: one pass
+        over ``P`` a step instead of four (the product, the difference or scaling, ``λ·``,
+        the sum), which is what keeps the fixed-operator loop ahead of trimesh's."""
+        if self.update:
+            return P + lam * self(P)
+        self.calls += 1
+        S = self._step_matrices.get(lam)
+        if S is None:
+            S = self._step_matrices[lam] = self._step_matrix(lam)
+        return S @ P
+
+    def _step_matrix(self, lam):
+        C = self._C.tocsr(copy=True)
+        rows = np.repeat(np.arange(C.shape[0]), np.diff(C.indptr))
+        if self._uniform:  # λ D⁻¹A (fixed rows already 0), then (1 − λ) on the moving diagonal
+            C.data *= lam
+            own = 1.0 - lam * (1.0 if self._self is None else self._self[:, 0])
+        else:  # λ M⁻¹C (fixed and area-less rows 0), then 1 on the diagonal
+            C.data *= lam * self._minv[rows]
+            own = 1.0
+        S = C + sp.diags(np.broadcast_to(own, C.shape[0]), format="csr")
+        S.eliminate_zeros()  # a fixed row is exactly the identity: 0 · inf cannot reach it
+        S.sort_indices()
+        return S
+
 
 def _diverged(name, lam, i, iterations, last):
     return SmoothingError(
@@ -228,7 +256,7 @@ def _steps(V, F, lams, iterations, laplacian, update, mass, fixed, callback, nam
         flow.iteration = i
         with np.errstate(over="ignore", invalid="ignore"):
             for lam in lams:
-                P = P + lam * flow(P)
+                P = flow.advance(P, lam)
         if not np.isfinite(P).all():
             raise _diverged(name, lams[0], i, iterations, last)
         if callback is not None:
