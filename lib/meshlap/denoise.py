@@ -277,11 +277,20 @@ def filter_normals_sun(V, F, *, threshold=0.4, iterations=20, neighbours=None, r
     return N
 
 
-def _sigma_c(V, F, nb):
-    """Zheng et al.'s default σ_c: the mean distance between the centroids of adjacent faces."""
-    C = V[F].mean(axis=1)
-    i, j = nb.first[nb.adjacent], nb.second[nb.adjacent]
-    return float(np.mean(np.linalg.norm(C[i] - C[j], axis=1))) if i.size else 0.0
+def _centroid_sq_distances(V, F, nb):
+    """``‖c_i − c_j‖²`` of every neighbour pair (p,), block by block as :func:`_pair_weights`
+    (whole-mesh (p, 3) temporaries would be a trip to memory for every NumPy pass)."""
+    Ct = np.ascontiguousarray(V[F].mean(axis=1).T)
+    out = np.empty(nb.first.size)
+    for s in range(0, out.size, PAIR_BLOCK):
+        t = min(s + PAIR_BLOCK, out.size)
+        a = np.take(Ct, nb.first[s:t], axis=1)
+        a -= np.take(Ct, nb.second[s:t], axis=1)
+        a *= a
+        d = out[s:t]
+        np.add(a[0], a[1], out=d)
+        d += a[2]
+    return out
 
 
 def filter_normals_bilateral(
@@ -322,29 +331,38 @@ def filter_normals_bilateral(
         raise ValueError(f"sigma_c: must be a positive length, got {sigma_c!r}")
     _check_iterations(iterations=iterations)
     nb = _neighbours(F, len(V), neighbours, ring)
+    d2 = _centroid_sq_distances(V, F, nb)
     if sigma_c is None:
-        sigma_c = _sigma_c(V, F, nb) or 1.0
-    C = V[F].mean(axis=1)
-    spatial = np.exp(
-        np.sum((C[nb.first] - C[nb.second]) ** 2, axis=1) / (-2.0 * sigma_c**2)
-    )  # symmetric; the areas A_j are applied to the normals instead: K (A N)
+        # the paper's: the mean distance between the centroids of adjacent faces
+        adjacent = d2[nb.adjacent]
+        sigma_c = float(np.sqrt(adjacent).mean()) if adjacent.size else 0.0
+        sigma_c = sigma_c or 1.0
+    # log W_c, symmetric; the areas A_j are applied to the normals instead: K (A N)
+    log_spatial = np.multiply(d2, -0.5 / sigma_c**2, out=d2).astype(np.float32)
     area = face_areas(V, F)
     N = face_normals(V, F)
+    inv_s2 = np.float32(1.0 / sigma_s**2)
 
-    def weight(d, spatial_block):
-        # ‖n_i − n_j‖² = 2 − 2 n_i · n_j for unit normals, so W_s = exp((d − 1) / σ_s²)
-        # (clipped at d = 1, which rounding can overshoot)
+    def weight(d, log_spatial_block):
+        # ‖n_i − n_j‖² = 2 − 2 n_i · n_j for unit normals, so W_c W_s = exp(log W_c +
+        # (d − 1) / σ_s²) (d clipped at 1, which rounding can overshoot): one exponential a
+        # pair.
         w = np.minimum(d, 1.0, out=d)
         w -= 1.0
-        w *= 1.0 / sigma_s**2
-        np.exp(w, out=w)
-        w *= spatial_block
-        return w
+        w *= inv_s2
+        w += log_spatial_block
+        return np.exp(w, out=w)
 
     for _ in range(int(iterations)):
-        w = _pair_weights(np.ascontiguousarray(N.T), nb, weight, spatial)
+        # The pair weights in float32 (the normals, their dot products and the exponential):
+        # NumPy's gathers and its exp are 3-4× faster there than in float64 on this machine
+        # (exp is vectorised on AVX2 only for float32), together ~30 % of a pass. A weight's
+        # relative error (~1e-6 through the dot product near d = 1) is far below anything
+        # the filter resolves; the sums and the normals stay float64.
+        w = _pair_weights(np.ascontiguousarray(N.T, dtype=np.float32), nb, weight, log_spatial)
         N = _filter_pass(N, nb, w, 1.0, area)  # the face itself: W_c = W_s = 1
     return N
+
 
 
 # --------------------------------------------------------------------------------------------
