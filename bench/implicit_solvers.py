@@ -104,12 +104,12 @@ def run_pardiso(cases):
         B2, none = np.asfortranarray(B), np.zeros((A.shape[0], 1))
         if k == 1:
             ps.set_phase(11)
-            ta, _ = timed(lambda U=U: ps._call_pardiso(U, none))
+            ta, _ = timed(lambda U=U, none=none: ps._call_pardiso(U, none))
             out["analysis_s"] = ta
         else:
             ta = 0.0
         ps.set_phase(22)
-        tf, _ = timed(lambda U=U: ps._call_pardiso(U, none))
+        tf, _ = timed(lambda U=U, none=none: ps._call_pardiso(U, none))
         ps.set_phase(33)
         ts, X = timed(lambda U=U, B2=B2: ps._call_pardiso(U, B2))
         out[f"step{k}_s"], out[f"step{k}_factor_s"], out[f"X{k}"] = ta + tf + ts, tf, X

@@ -106,6 +106,13 @@ def bench_mesh(name, V, F, repeat, rows):
             igl and (lambda: (igl.cotmatrix(V, F), igl.massmatrix(V, F, VORONOI))),
             gpy and (lambda: (gpy.cotangent_laplacian(V, F), gpy.massmatrix(V, F))),
         ),
+        # the same pair through the two separate entry points (each validates, one builds the
+        # pattern): what a user calling them one after the other pays
+        "C + M first, two calls": (
+            lambda: (op.cotan_matrix(V, F), op.mass_matrix(V, F)),
+            igl and (lambda: (igl.cotmatrix(V, F), igl.massmatrix(V, F, VORONOI))),
+            gpy and (lambda: (gpy.cotangent_laplacian(V, F), gpy.massmatrix(V, F))),
+        ),
         "C + M rebuild (pattern cached)": (
             lambda: op.laplace_beltrami(Vn, F, pattern=pattern),
             igl and (lambda: (igl.cotmatrix(Vn, F), igl.massmatrix(Vn, F, VORONOI))),

@@ -494,7 +494,10 @@ def implicit(V, F, lam, iterations, *, update=True, preserve_volume=True, fixed=
         most :data:`CG_KAPPA_MAX`, else the direct factor. Why: CG needs ~√κ iterations, each one
         sparse product; at 1M faces and λ/h̄² ≈ 2.5 (κ ≈ 47) it is 5× faster than the factor and
         30× faster than ``spsolve``, while at λ/h̄² = 1e4 (the original's λ = 1, κ ≈ 1.8e5) it
-        would need hundreds of iterations and the factor wins (``bench/smoothing.py``).
+        would need hundreds of iterations and the factor wins (``bench/smoothing.py``). With
+        ``update`` the factor is recomputed every step: SuperLU cannot reuse its symbolic
+        analysis; PARDISO could (2-3× from the second step at 1M faces) but is not a dependency
+        (why: :mod:`meshlap.solvers`, ``bench/implicit_solvers.py``).
     callback : callable, optional
         ``callback(i, P)`` after step ``i`` (1-based).
 

@@ -16,6 +16,21 @@ conjugate gradients on all right-hand sides at once, warm-started, took 0.13 s a
 for ``M − λC`` with λ/h̄² ≈ 2.5 (about 15 iterations), but ~300 iterations at λ/h̄² = 1e4, where
 the factor wins. The caller knows the condition number (``smoothing.implicit`` estimates it from
 ``λ |C_ii| / M_ii``) and picks.
+
+Reusing the symbolic analysis when only the values change (``smoothing.implicit`` with the
+operator refreshed: every step's ``M − λC`` has the cotan pattern): SuperLU cannot (scipy's
+``splu`` has no refactorisation), and neither can ``cholespy`` (its constructor does the whole
+factorisation). MKL PARDISO (``pypardiso``, SPD mode) can: its analysis (phase 11) once, then
+numeric factorisation + solve per step. Measured by ``bench/implicit_solvers.py`` on the 1M-face
+torus at λ/h̄² = 1e4 under heavy load (load average 10-13, one run): SuperLU 20 s and 36 s for
+the first two steps, PARDISO 19 s and 13 s (two MKL threads), ``cholespy`` 83 s and 141 s; at
+λ/h̄² = 2.5 CG took 2.3 s and 1.8 s, PARDISO 12 s and 6.5 s. So PARDISO's reuse saves a factor
+of ~2-3 from the second direct step on, only where CG does not apply (large λ) and only on
+large meshes (on fandisk, 7k vertices, every solver takes 0.02-0.05 s). It is not adopted: the
+``mkl`` wheel it needs is ~720 MB installed (the whole report environment is smaller), it runs
+on its own thread pool beside OpenBLAS, and its gain was measured once on a loaded machine.
+CHOLMOD (scikit-sparse, which does support ``cholesky_inplace`` refactorisation) does not build
+against Debian 12's SuiteSparse here.
 """
 
 from __future__ import annotations
