@@ -255,3 +255,36 @@ def test_uniform_step_is_the_umbrella_operator():
     L = operators.uniform_laplacian(F, len(V))
     np.testing.assert_allclose(explicit(V, F, 0.3, 1, laplacian="uniform"), V + 0.3 * (L @ V),
                                rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("laplacian", ["cotan", "uniform"])
+def test_held_operator_step_matrix_equals_the_plain_loop(laplacian):
+    # update=False steps with one product S = I + λL; the plain loop P + λ L P, with fixed
+    # vertices and an isolated vertex (no area, no neighbours), must give the same positions
+    V, F = _noisy_plane(seed=3)
+    V = np.vstack([V, [[5.0, 5.0, 5.0]]])
+    n = len(V)
+    fixed = topology.boundary_vertices(F, n)
+    if laplacian == "uniform":
+        L = operators.uniform_laplacian(F, n)
+        lam, mu = 0.5, -0.53
+    else:
+        C, M = operators.laplace_beltrami(V, F)
+        L = operators.inverse_mass(M) @ C
+        lam = 0.5 * stable_step(V, F)
+        mu = -1.05 * lam
+    L = L.tolil()
+    L[np.flatnonzero(fixed)] = 0.0
+    L = L.tocsr()
+    P, Q = V.copy(), V.copy()
+    for _ in range(7):
+        P = P + lam * (L @ P)
+        Q = Q + lam * (L @ Q)
+        Q = Q + mu * (L @ Q)
+    kw = {"laplacian": laplacian, "update": False, "fixed": fixed}
+    got_p, got_q = explicit(V, F, lam, 7, **kw), taubin(V, F, lam, mu, 7, **kw)
+    np.testing.assert_allclose(got_p, P, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(got_q, Q, rtol=0, atol=1e-14)
+    for X in (got_p, got_q):
+        assert np.array_equal(X[fixed], V[fixed])  # exactly, not to rounding
+        assert np.array_equal(X[-1], V[-1])
