@@ -163,9 +163,10 @@ class _DegenerateLog:
 
 
 class _Flow:
-    """``L P`` for the current positions: the pointwise operator, rebuilt through one cached
-    :class:`~meshlap.operators.CotanPattern` when ``update`` (no sort, no COO → CSR), else the
-    input's. Rows of fixed vertices are zeroed so they never move."""
+    """The step ``P + λ L P``: with the cotan operator rebuilt through one cached
+    :class:`~meshlap.operators.CotanPattern` when ``update`` (no sort, no COO → CSR), else one
+    product with the held step matrix ``I + λL``. Rows of fixed vertices are zeroed in ``L``
+    so they never move."""
 
     def __init__(self, V, F, laplacian, update, mass, fixed, name):
         self.F, self.laplacian, self.update, self.mass = F, laplacian, update, mass
@@ -180,11 +181,10 @@ class _Flow:
             self.update = False
             A = adjacency_matrix(F, len(V))
             deg = np.diff(A.indptr)
-            # W = D⁻¹A with the rows of fixed vertices zeroed: one product a step
+            # W = D⁻¹A with the rows of fixed vertices zeroed; L_u = W − I on the moving rows
             A.data = np.repeat(np.where(self.move, safe_divide(1.0, deg), 0.0), deg)
-            act = (deg > 0) & self.move
             self._C, self._minv = A, None
-            self._self = None if act.all() else act.astype(np.float64)[:, None]
+            self._active = (deg > 0) & self.move
             self._uniform = True
         else:
             self.pattern = cotan_pattern(F, len(V))
@@ -197,16 +197,13 @@ class _Flow:
         return C, safe_divide(1.0, M.diagonal())
 
     def __call__(self, P):
-        """``L P`` with the operator of ``P`` (``update``) or of the input."""
+        """``L P`` with the cotan operator of ``P`` (``update``) or of the input."""
         self.calls += 1
         if self.update and self.calls > 1:
             C, minv = self._assemble(P)
             minv[~self.move] = 0.0
         else:
             C, minv = self._C, self._minv
-        if self._uniform:  # W P − P on the vertices that move
-            WP = C @ P
-            return WP - (P if self._self is None else P * self._self)
         return (C @ P) * minv[:, None]
 
     def advance(self, P, lam):
@@ -227,11 +224,11 @@ class _Flow:
         rows = np.repeat(np.arange(C.shape[0]), np.diff(C.indptr))
         if self._uniform:  # λ D⁻¹A (fixed rows already 0), then (1 − λ) on the moving diagonal
             C.data *= lam
-            own = 1.0 - lam * (1.0 if self._self is None else self._self[:, 0])
+            own = np.where(self._active, 1.0 - lam, 1.0)
         else:  # λ M⁻¹C (fixed and area-less rows 0), then 1 on the diagonal
             C.data *= lam * self._minv[rows]
             own = 1.0
-        S = C + sp.diags(np.broadcast_to(own, C.shape[0]), format="csr")
+        S = C + sp.diags(np.broadcast_to(own, C.shape[:1]), format="csr")
         S.eliminate_zeros()  # a fixed row is exactly the identity: 0 · inf cannot reach it
         S.sort_indices()
         return S
