@@ -76,8 +76,9 @@ class CotanPattern:
 
     Built by :func:`cotan_pattern`; pass it as ``pattern=`` to :func:`cotan_matrix`,
     :func:`laplace_beltrami` or :func:`uniform_laplacian` to skip the sort on every rebuild (e.g.
-    once per smoothing iteration). All arrays are read-only. It holds ~220 bytes per face
-    (~220 MB at 1M faces), about half of it the two gather matrices that make a rebuild fast.
+    once per smoothing iteration). All arrays are read-only. Once used twice it holds ~220 bytes
+    per face (~220 MB at 1M faces), about half of it the two gather matrices that make a rebuild
+    fast (built on the second use; see Notes).
 
     Attributes
     ----------
