@@ -278,18 +278,13 @@ def filter_normals_sun(V, F, *, threshold=0.4, iterations=20, neighbours=None, r
 
 
 def _centroid_sq_distances(V, F, nb):
-    """``‖c_i − c_j‖²`` of every neighbour pair (p,), block by block as :func:`_pair_weights`
-    (whole-mesh (p, 3) temporaries would be a trip to memory for every NumPy pass)."""
+    """``‖c_i − c_j‖²`` of every neighbour pair (p,), in cache-sized blocks as the weights."""
     Ct = np.ascontiguousarray(V[F].mean(axis=1).T)
     out = np.empty(nb.first.size)
     for s in range(0, out.size, PAIR_BLOCK):
-        t = min(s + PAIR_BLOCK, out.size)
-        a = np.take(Ct, nb.first[s:t], axis=1)
-        a -= np.take(Ct, nb.second[s:t], axis=1)
-        a *= a
-        d = out[s:t]
-        np.add(a[0], a[1], out=d)
-        d += a[2]
+        a = np.take(Ct, nb.first[s : s + PAIR_BLOCK], axis=1)
+        a -= np.take(Ct, nb.second[s : s + PAIR_BLOCK], axis=1)
+        np.einsum("ij,ij->j", a, a, out=out[s : s + PAIR_BLOCK])
     return out
 
 
@@ -332,11 +327,8 @@ def filter_normals_bilateral(
     _check_iterations(iterations=iterations)
     nb = _neighbours(F, len(V), neighbours, ring)
     d2 = _centroid_sq_distances(V, F, nb)
-    if sigma_c is None:
-        # the paper's: the mean distance between the centroids of adjacent faces
-        adjacent = d2[nb.adjacent]
-        sigma_c = float(np.sqrt(adjacent).mean()) if adjacent.size else 0.0
-        sigma_c = sigma_c or 1.0
+    if sigma_c is None:  # the paper's: the mean distance between adjacent faces' centroids
+        sigma_c = float(np.sqrt(d2[nb.adjacent]).mean()) if nb.adjacent.any() else 1.0
     # log W_c, symmetric; the areas A_j are applied to the normals instead: K (A N)
     log_spatial = np.multiply(d2, -0.5 / sigma_c**2, out=d2).astype(np.float32)
     area = face_areas(V, F)
@@ -344,9 +336,8 @@ def filter_normals_bilateral(
     inv_s2 = np.float32(1.0 / sigma_s**2)
 
     def weight(d, log_spatial_block):
-        # ‖n_i − n_j‖² = 2 − 2 n_i · n_j for unit normals, so W_c W_s = exp(log W_c +
-        # (d − 1) / σ_s²) (d clipped at 1, which rounding can overshoot): one exponential a
-        # pair.
+        # ‖n_i − n_j‖² = 2 − 2 n_i · n_j for unit normals: W_c W_s = exp(log W_c + (d − 1)/σ_s²)
+        # (d clipped at 1, which rounding can overshoot)
         w = np.minimum(d, 1.0, out=d)
         w -= 1.0
         w *= inv_s2
@@ -354,11 +345,9 @@ def filter_normals_bilateral(
         return np.exp(w, out=w)
 
     for _ in range(int(iterations)):
-        # The pair weights in float32 (the normals, their dot products and the exponential):
-        # NumPy's gathers and its exp are 3-4× faster there than in float64 on this machine
-        # (exp is vectorised on AVX2 only for float32), together ~30 % of a pass. A weight's
-        # relative error (~1e-6 through the dot product near d = 1) is far below anything
-        # the filter resolves; the sums and the normals stay float64.
+        # Pair weights in float32: NumPy's gathers and exp (SIMD on AVX2 for float32 only) are
+        # 3-4x faster there, ~20 % of a pass; a weight's error (~1e-6) is far below what the
+        # filter resolves. Sums and normals stay float64.
         w = _pair_weights(np.ascontiguousarray(N.T, dtype=np.float32), nb, weight, log_spatial)
         N = _filter_pass(N, nb, w, 1.0, area)  # the face itself: W_c = W_s = 1
     return N
@@ -520,19 +509,13 @@ def bilateral_normal(
 
     Notes
     -----
-    Defaults: ``σ_s = 0.35`` (inside the range the paper recommends, about 0.2-0.6), ``σ_c`` as
-    the paper (the mean distance between adjacent centroids), the vertex ring, and 40 normal
-    and 30 vertex iterations. The paper sets the iteration counts per model; these were chosen
-    by measurement on the noisy boxes of ``bench/denoise.py`` (σ = 0.13-0.27 edge lengths
-    along the normals). Why more than the 20 + 10 of common public implementations: with noisy
-    normals as the range guide, ``‖n_i − n_j‖`` of neighbouring faces on a flat side is of the
-    order of σ_s itself, so each pass removes only part of the noise, and the error keeps
-    falling until ~60 passes (on a 60k-face box at σ = 0.13 edge: mean normal error 0.82° at
-    20 + 10, 0.51° at 20 + 30, 0.34° at 40 + 30, 0.30° at 60 + 30; Sun et al.'s defaults give
-    0.38°, MeshLab's two-step filter at its best threshold 0.59°); and 10 vertex iterations do
-    not bring the faces onto their filtered normals. σ_s matters less once the iterations
-    suffice (0.34-0.37° for σ_s from 0.25 to 0.4 at 40 + 30). The paper's global
-    (least-squares) scheme is not implemented, only its local iterative one.
+    Defaults: ``σ_s = 0.35`` (the paper recommends about 0.2-0.6), ``σ_c`` as the paper, the
+    vertex ring, 40 normal + 30 vertex iterations (the paper sets them per model; these were
+    measured on the noisy boxes of ``bench/denoise.py``). With noisy normals as the range guide,
+    ``‖n_i − n_j‖`` on a flat side is of the order of σ_s, so each pass removes only part of the
+    noise: on a 60k-face box at σ = 0.13 edge the mean normal error is 0.82° at 20 + 10
+    iterations, 0.51° at 20 + 30, 0.34° at 40 + 30, 0.30° at 60 + 30 (Sun et al. 0.38°, MeshLab's
+    best 0.59°), and 0.34-0.37° for σ_s from 0.25 to 0.4. Only the local scheme is implemented.
     """
     return _two_steps(
         V, F, filter_normals_bilateral, {"sigma_s": sigma_s, "sigma_c": sigma_c},
