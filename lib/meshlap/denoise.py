@@ -289,11 +289,15 @@ def filter_normals_sun(V, F, *, threshold=0.4, iterations=20, neighbours=None, r
     return N
 
 
-def _sigma_c(V, F, nb):
-    """Zheng et al.'s default σ_c: the mean distance between the centroids of adjacent faces."""
-    C = V[F].mean(axis=1)
-    i, j = nb.first[nb.adjacent], nb.second[nb.adjacent]
-    return float(np.mean(np.linalg.norm(C[i] - C[j], axis=1))) if i.size else 0.0
+def _centroid_sq_distances(V, F, nb):
+    """``‖c_i − c_j‖²`` of every neighbour pair (p,), in cache-sized blocks as the weights."""
+    Ct = np.ascontiguousarray(V[F].mean(axis=1).T)
+    out = np.empty(nb.first.size)
+    for s in range(0, out.size, PAIR_BLOCK):
+        a = np.take(Ct, nb.first[s : s + PAIR_BLOCK], axis=1)
+        a -= np.take(Ct, nb.second[s : s + PAIR_BLOCK], axis=1)
+        np.einsum("ij,ij->j", a, a, out=out[s : s + PAIR_BLOCK])
+    return out
 
 
 def filter_normals_bilateral(
@@ -334,29 +338,32 @@ def filter_normals_bilateral(
         raise ValueError(f"sigma_c: must be a positive length, got {sigma_c!r}")
     _check_iterations(iterations=iterations)
     nb = _neighbours(F, len(V), neighbours, ring)
-    if sigma_c is None:
-        sigma_c = _sigma_c(V, F, nb) or 1.0
-    C = V[F].mean(axis=1)
-    spatial = np.exp(
-        np.sum((C[nb.first] - C[nb.second]) ** 2, axis=1) / (-2.0 * sigma_c**2)
-    )  # symmetric; the areas A_j are applied to the normals instead: K (A N)
+    d2 = _centroid_sq_distances(V, F, nb)
+    if sigma_c is None:  # the paper's: the mean distance between adjacent faces' centroids
+        sigma_c = float(np.sqrt(d2[nb.adjacent]).mean()) if nb.adjacent.any() else 1.0
+    # log W_c, symmetric; the areas A_j are applied to the normals instead: K (A N)
+    log_spatial = np.multiply(d2, -0.5 / sigma_c**2, out=d2).astype(np.float32)
     area = face_areas(V, F)
     N = face_normals(V, F)
+    inv_s2 = np.float32(1.0 / sigma_s**2)
 
-    def weight(d, spatial_block):
-        # ‖n_i − n_j‖² = 2 − 2 n_i · n_j for unit normals, so W_s = exp((d − 1) / σ_s²)
-        # (clipped at d = 1, which rounding can overshoot)
+    def weight(d, log_spatial_block):
+        # ‖n_i − n_j‖² = 2 − 2 n_i · n_j for unit normals: W_c W_s = exp(log W_c + (d − 1)/σ_s²)
+        # (d clipped at 1, which rounding can overshoot)
         w = np.minimum(d, 1.0, out=d)
         w -= 1.0
-        w *= 1.0 / sigma_s**2
-        np.exp(w, out=w)
-        w *= spatial_block
-        return w
+        w *= inv_s2
+        w += log_spatial_block
+        return np.exp(w, out=w)
 
     for _ in range(int(iterations)):
-        w = _pair_weights(np.ascontiguousarray(N.T), nb, weight, spatial)
+        # Pair weights in float32: NumPy's gathers and exp (SIMD on AVX2 for float32 only) are
+        # 3-4x faster there, ~20 % of a pass; a weight's error (~1e-6) is far below what the
+        # filter resolves. Sums and normals stay float64.
+        w = _pair_weights(np.ascontiguousarray(N.T, dtype=np.float32), nb, weight, log_spatial)
         N = _filter_pass(N, nb, w, 1.0, area)  # the face itself: W_c = W_s = 1
     return N
+
 
 
 # --------------------------------------------------------------------------------------------
@@ -485,8 +492,8 @@ def bilateral_normal(
     *,
     sigma_s=0.35,
     sigma_c=None,
-    normal_iterations=20,
-    vertex_iterations=10,
+    normal_iterations=40,
+    vertex_iterations=30,
     neighbours=None,
     ring="vertex",
 ):
@@ -514,10 +521,13 @@ def bilateral_normal(
 
     Notes
     -----
-    Defaults: ``σ_s = 0.35`` (inside the range the paper recommends, about 0.2-0.6), ``σ_c`` as
-    the paper, 20 normal and 10 vertex iterations, the vertex ring (common settings of public
-    implementations, not the paper's per-model choices). The paper's global (least-squares)
-    scheme is not implemented, only its local iterative one.
+    Defaults: ``σ_s = 0.35`` (the paper recommends about 0.2-0.6), ``σ_c`` as the paper, the
+    vertex ring, 40 normal + 30 vertex iterations (the paper sets them per model; these were
+    measured on the noisy boxes of ``bench/denoise.py``). With noisy normals as the range guide,
+    ``‖n_i − n_j‖`` on a flat side is of the order of σ_s, so each pass removes only part of the
+    noise: on a 60k-face box at σ = 0.13 edge the mean normal error is 0.82° at 20 + 10
+    iterations, 0.51° at 20 + 30, 0.34° at 40 + 30, 0.30° at 60 + 30 (Sun et al. 0.38°, MeshLab's
+    best 0.59°), and 0.34-0.37° for σ_s from 0.25 to 0.4. Only the local scheme is implemented.
     """
     return _two_steps(
         V, F, filter_normals_bilateral, {"sigma_s": sigma_s, "sigma_c": sigma_c},

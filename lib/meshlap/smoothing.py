@@ -163,9 +163,10 @@ class _DegenerateLog:
 
 
 class _Flow:
-    """``L P`` for the current positions: the pointwise operator, rebuilt through one cached
-    :class:`~meshlap.operators.CotanPattern` when ``update`` (no sort, no COO → CSR), else the
-    input's. Rows of fixed vertices are zeroed so they never move."""
+    """The step ``P + λ L P``: with the cotan operator rebuilt through one cached
+    :class:`~meshlap.operators.CotanPattern` when ``update`` (no sort, no COO → CSR), else one
+    product with the held step matrix ``I + λL``. Rows of fixed vertices are zeroed in ``L``
+    so they never move."""
 
     def __init__(self, V, F, laplacian, update, mass, fixed, name):
         self.F, self.laplacian, self.update, self.mass = F, laplacian, update, mass
@@ -173,17 +174,17 @@ class _Flow:
         self.log = _DegenerateLog(name)
         self.iteration = 0
         self.calls = 0
+        self._step_matrices = {}
         if laplacian == "uniform":
             # L_u P = D⁻¹(A P) − P depends on the faces only: no refresh, and no cotangent
             # pattern to build (its sort would cost more than the whole run).
             self.update = False
             A = adjacency_matrix(F, len(V))
             deg = np.diff(A.indptr)
-            # W = D⁻¹A with the rows of fixed vertices zeroed: one product a step
+            # W = D⁻¹A with the rows of fixed vertices zeroed; L_u = W − I on the moving rows
             A.data = np.repeat(np.where(self.move, safe_divide(1.0, deg), 0.0), deg)
-            act = (deg > 0) & self.move
             self._C, self._minv = A, None
-            self._self = None if act.all() else act.astype(np.float64)[:, None]
+            self._active = (deg > 0) & self.move
             self._uniform = True
         else:
             self.pattern = cotan_pattern(F, len(V))
@@ -196,17 +197,41 @@ class _Flow:
         return C, safe_divide(1.0, M.diagonal())
 
     def __call__(self, P):
-        """``L P`` with the operator of ``P`` (``update``) or of the input."""
+        """``L P`` with the cotan operator of ``P`` (``update``) or of the input."""
         self.calls += 1
         if self.update and self.calls > 1:
             C, minv = self._assemble(P)
             minv[~self.move] = 0.0
         else:
             C, minv = self._C, self._minv
-        if self._uniform:  # W P − P on the vertices that move
-            WP = C @ P
-            return WP - (P if self._self is None else P * self._self)
         return (C @ P) * minv[:, None]
+
+    def advance(self, P, lam):
+        """``P + λ L P``. With the operator held, one product with the step matrix
+        ``S_λ = I + λL`` (fixed and area-less rows the identity), built once per λ: one pass
+        over ``P`` a step instead of four (the product, the difference or scaling, ``λ·``,
+        the sum), which is what keeps the fixed-operator loop ahead of trimesh's."""
+        if self.update:
+            return P + lam * self(P)
+        self.calls += 1
+        S = self._step_matrices.get(lam)
+        if S is None:
+            S = self._step_matrices[lam] = self._step_matrix(lam)
+        return S @ P
+
+    def _step_matrix(self, lam):
+        C = self._C.tocsr(copy=True)
+        rows = np.repeat(np.arange(C.shape[0]), np.diff(C.indptr))
+        if self._uniform:  # λ D⁻¹A (fixed rows already 0), then (1 − λ) on the moving diagonal
+            C.data *= lam
+            own = np.where(self._active, 1.0 - lam, 1.0)
+        else:  # λ M⁻¹C (fixed and area-less rows 0), then 1 on the diagonal
+            C.data *= lam * self._minv[rows]
+            own = 1.0
+        S = C + sp.diags(np.broadcast_to(own, C.shape[:1]), format="csr")
+        S.eliminate_zeros()  # a fixed row is exactly the identity: 0 · inf cannot reach it
+        S.sort_indices()
+        return S
 
 
 def _diverged(name, lam, i, iterations, last):
@@ -228,7 +253,7 @@ def _steps(V, F, lams, iterations, laplacian, update, mass, fixed, callback, nam
         flow.iteration = i
         with np.errstate(over="ignore", invalid="ignore"):
             for lam in lams:
-                P = P + lam * flow(P)
+                P = flow.advance(P, lam)
         if not np.isfinite(P).all():
             raise _diverged(name, lams[0], i, iterations, last)
         if callback is not None:
@@ -466,7 +491,10 @@ def implicit(V, F, lam, iterations, *, update=True, preserve_volume=True, fixed=
         most :data:`CG_KAPPA_MAX`, else the direct factor. Why: CG needs ~√κ iterations, each one
         sparse product; at 1M faces and λ/h̄² ≈ 2.5 (κ ≈ 47) it is 5× faster than the factor and
         30× faster than ``spsolve``, while at λ/h̄² = 1e4 (the original's λ = 1, κ ≈ 1.8e5) it
-        would need hundreds of iterations and the factor wins (``bench/smoothing.py``).
+        would need hundreds of iterations and the factor wins (``bench/smoothing.py``). With
+        ``update`` the factor is recomputed every step: SuperLU cannot reuse its symbolic
+        analysis; PARDISO could (2-3× from the second step at 1M faces) but is not a dependency
+        (why: :mod:`meshlap.solvers`, ``bench/implicit_solvers.py``).
     callback : callable, optional
         ``callback(i, P)`` after step ``i`` (1-based).
 
