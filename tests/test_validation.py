@@ -136,6 +136,7 @@ def _required_keywords(fn):
 SPECIFIC = {
     ("eigen_errors", "lam"): lambda V, F, tmp: np.zeros(1),
     ("measures", "P"): lambda V, F, tmp: V.copy(),
+    ("smoothing_views", "P"): lambda V, F, tmp: V.copy(),
 }
 
 

@@ -8,10 +8,15 @@ import pytest
 
 pytest.importorskip("plotly")
 
-from meshlap import curvature, shapes  # noqa: E402
+from meshlap import curvature, geometry, shapes, topology  # noqa: E402
 from meshlap.errors import MeshError  # noqa: E402
 from meshlap.report.colors import NAN_GREY, clip_range, colorize, scaled  # noqa: E402
-from meshlap.report.view import PLOTLY_MIME, decimate_for_display, view  # noqa: E402
+from meshlap.report.view import (  # noqa: E402
+    PLOTLY_MIME,
+    decimate_for_display,
+    smoothing_views,
+    view,
+)
 
 
 @pytest.fixture(scope="module")
@@ -164,3 +169,31 @@ def test_bad_input_is_refused_in_one_line(torus):
         view(V, F, {"H": dict(value=H)})
     with pytest.raises(MeshError):
         view(V, F + len(V), H)
+
+
+def test_smoothing_views_show_the_input_and_the_displacement_in_units_of_h():
+    V, F = shapes.plane_grid(nx=8, ny=8)  # open: its boundary H is an artefact, shown grey
+    rng = np.random.default_rng(0)
+    P = V + rng.normal(scale=0.01, size=V.shape)
+    before, after = smoothing_views(V, P, F, h=0.5, title="plane", after="3 steps")
+    assert before.fields == ["H (log scale)"]
+    assert after.fields == ["displacement / h̄", "H (log scale)"]
+    assert before.figure.layout.title.text == "plane: input"
+    assert after.figure.layout.title.text == "plane: 3 steps"
+    # the displacement's colours are view()'s for ‖P − V‖ / h, and the mesh drawn is P
+    moved = np.linalg.norm(P - V, axis=1) / 0.5
+    assert after.clips["displacement / h̄"] == pytest.approx(clip_range(moved))
+    assert np.allclose(_meshes(after)[0].x, P[:, 0].astype(np.float32))
+    bnd = topology.boundary_vertices(F, len(V))
+    for v, k in ((before, 0), (after, 1)):
+        colours = np.asarray(_paint(v, k))
+        assert set(colours[bnd]) == {_hex(NAN_GREY)} and _hex(NAN_GREY) not in set(colours[~bnd])
+    # h defaults to the input's RMS edge length: a uniform move of one h̄ shows as 1 everywhere
+    h = np.sqrt(geometry.vertex_mean_squared_edge_length(V, F).mean())
+    _, shifted = smoothing_views(V, V + [0.0, 0.0, h], F)
+    (text,) = _bars(shifted)[0].marker.colorbar.ticktext
+    assert text == "constant 1", text
+    with pytest.raises(MeshError, match=r"^P: shape \(3, 3\)"):
+        smoothing_views(V, P[:3], F)
+    with pytest.raises(ValueError, match="^h: "):
+        smoothing_views(V, P, F, h=0.0)

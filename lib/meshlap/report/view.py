@@ -38,6 +38,7 @@ import math
 
 import numpy as np
 
+from meshlap.errors import MeshError
 from meshlap.geometry import face_areas
 from meshlap.report.colors import (
     NAN_GREY,
@@ -50,9 +51,9 @@ from meshlap.report.colors import (
 from meshlap.report.figures import colorbar_ticks
 from meshlap.report.render import VIEWS
 from meshlap.report.results import format_number
-from meshlap.validation import check_choice, validate
+from meshlap.validation import check_choice, check_vertices, validate
 
-__all__ = ["MeshView", "view", "decimate_for_display"]
+__all__ = ["MeshView", "view", "decimate_for_display", "smoothing_views"]
 
 #: plotly.js's mime type: JupyterLab (plotly's extension) and VS Code render it natively.
 PLOTLY_MIME = "application/vnd.plotly.v1+json"
@@ -314,6 +315,61 @@ def view(V, F, fields, *, views=("iso",), cmap="viridis", clip=None, scale="line
     layout["updatemenus"] = menus
     fig = go.Figure(data=traces, layout=layout)
     return MeshView(fig, names, clips, len(Fd), _div_id(V, F, names))
+
+
+def smoothing_views(V, P, F, *, h=None, views=("iso",), title="mesh", after="smoothed",
+                    max_faces=100_000):
+    """Two views of a smoothing run, the input and the result: ``(before, after)``.
+
+    The input is coloured by its mean curvature H = ½‖M⁻¹Cx‖ (log scale); the result by its
+    displacement from the input in units of ``h`` and by its own H (a drop-down). H at boundary
+    vertices is grey (NaN): there it measures the cut one-ring, not the surface. Each view's
+    colour range is its own central 98 % (the colour bars give the values).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        The input positions.
+    P : (n, 3) float array
+        The smoothed positions, same faces.
+    F : (m, 3) int array
+    h : float, optional
+        The length unit of the displacement; default the RMS edge length of the input
+        (√ of the mean of :func:`meshlap.geometry.vertex_mean_squared_edge_length`), h̄.
+    views, max_faces
+        As in :func:`view`.
+    title : str
+        The mesh's name, which starts both titles.
+    after : str
+        What was done, for the second title ("10 implicit steps, λ = 2 h̄²").
+
+    Returns
+    -------
+    (MeshView, MeshView)
+    """
+    from meshlap.curvature import mean_curvature
+    from meshlap.geometry import vertex_mean_squared_edge_length
+    from meshlap.topology import boundary_vertices
+
+    V, F = validate(V, F)
+    P = check_vertices(P, source="P")
+    if P.shape != V.shape:
+        raise MeshError(f"P: shape {P.shape}, expected {V.shape} like the mesh")
+    if h is None:
+        h = math.sqrt(float(vertex_mean_squared_edge_length(V, F).mean()))
+    if not (math.isfinite(h) and h > 0):
+        raise ValueError(f"h: the length unit must be positive and finite, got {h!r}")
+    boundary = boundary_vertices(F, len(V))
+
+    def H(X):
+        return dict(values=np.where(boundary, np.nan, mean_curvature(X, F)), scale="log")
+
+    kw = dict(views=views, max_faces=max_faces)
+    before = view(V, F, {"H (log scale)": H(V)}, title=f"{title}: input", **kw)
+    moved = np.linalg.norm(P - V, axis=1) / h
+    smoothed = view(P, F, {"displacement / h̄": moved, "H (log scale)": H(P)},
+                    title=f"{title}: {after}", **kw)
+    return before, smoothed
 
 
 def _div_id(V, F, names):
