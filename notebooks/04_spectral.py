@@ -42,6 +42,7 @@ quick_sm_cap_s = 5.0
 sm_finish_k = 10
 quick_sm_finish_k = 5
 cache_dir = "../build/eigenbasis-cache"
+view_max_faces = 30_000  # the interactive views are decimated above this (display only)
 
 # %%
 from meshlap.report import experiments
@@ -201,6 +202,30 @@ for k in ks:
 figures.panel(images, ncols=len(ks), titles=titles, path=f"{out_dir}/reconstructions.png",
               fontsize=30)
 figures.show_in_notebook(f"{out_dir}/reconstructions.png")
+
+# %% [markdown]
+# ## The eigenvectors and a reconstruction, to turn and zoom
+# Drag to rotate, scroll to zoom; the menu at the top left switches the eigenvector. The colour
+# map and its symmetric range are those of the eigenvector figure above; the second mesh is
+# $X_k$ at the cut-off $k$ of the ringing comparison below, coloured by its distance to the
+# input. Both are decimated for display only (said in their titles): every number is computed
+# on the full mesh.
+
+# %%
+from IPython.display import display  # noqa: E402
+from meshlap.report.view import view  # noqa: E402
+
+view_modes = [j for j in (1, 2, 3, 10, 100) if j < k_max]
+mode_view = view(V, F, {f"φ{j}": Phi[:, j] for j in view_modes}, cmap="RdBu_r", clip=(-c, c),
+                 views=[*views, "iso"], title=f"{data.short_name}: eigenvectors (1/length)",
+                 max_faces=view_max_faces)
+assert all(np.allclose(mode_view.clips[f"φ{j}"], (-c, c)) for j in view_modes)
+display(mode_view)
+X_view = recon(cutoff_k)
+display(view(X_view, F, {"distance to the input / diagonal":
+                         np.linalg.norm(X_view - V, axis=1) / diag},
+             views=[*views, "iso"], title=f"{data.short_name}: X_k, k = {cutoff_k}",
+             max_faces=view_max_faces))
 
 # %% [markdown]
 # ## Error against k

@@ -221,12 +221,15 @@ drift
 # %%
 n_long = iterations[-1]
 operator_rows, boundary_rows, bnd_items, bnd_titles = [], [], [], []
+smoothed = {}  # the refreshed runs, for the interactive views below
 for m in data:
     lam = compare_step * info[m.name]["stable_step"]
     row = {"name": m.name, "lam": lam, "iterations": n_long}
     for upd in (True, False):
         P = smoothing.explicit(m.V, m.F, lam, n_long, update=upd)
         row["refreshed" if upd else "fixed"] = metrics.measures(m.V, P, m.F)
+        if upd:
+            smoothed[m.name] = P
     operator_rows.append(row)
     if not info[m.name]["closed"]:
         bnd = topology.boundary_vertices(m.F, len(m.V))
@@ -248,6 +251,27 @@ if bnd_items:
                   size=(420, 420), fontsize=10, path=f"{out_dir}/boundary.png", ncols=3)
     figures.show_in_notebook(f"{out_dir}/boundary.png")
 operator_rows, boundary_rows
+
+# %% [markdown]
+# ## The input and the smoothed meshes, to turn and zoom
+# Each mesh before and after the refreshed run above (half its stable step, the largest
+# iteration count); the menu at the top left switches the field: the displacement from the
+# input in units of $\bar h$, and the mean curvature $H = \tfrac12\|Lx\|$ on a log scale
+# (boundary vertices grey: there it is an artefact of the cut one-ring). Each view's colour
+# range is its own central 98 %: read the values on the colour bar.
+
+# %%
+from IPython.display import display  # noqa: E402
+from meshlap.report.view import smoothing_views  # noqa: E402
+
+for m in data:
+    P = smoothed[m.name]
+    cameras = list(dict.fromkeys([views[m.short_name][0], "front", "top"]))
+    for v in smoothing_views(m.V, P, m.F, h=np.sqrt(info[m.name]["h2"]), views=cameras,
+                             title=m.short_name,
+                             after=f"{n_long} explicit iterations, "
+                                   f"{results.format_number(compare_step)} λs, operator refreshed"):
+        display(v)
 
 # %% [markdown]
 # The claims the report's text makes, checked so the build fails if a rerun contradicts them.

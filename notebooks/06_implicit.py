@@ -147,6 +147,30 @@ plots.measure_curves([{"title": m.short_name, "runs": [
     for m in data], f"{out_dir}/curves.png", logx=False, legend_title="λ")
 
 # %% [markdown]
+# ## The input and the smoothed meshes, to turn and zoom
+# Each mesh before and after 10 steps of the grid's middle λ (operator refreshed, no
+# rescaling, as above); the menu at the top left switches the field: the displacement from the
+# input in units of $\bar h$, and the mean curvature $H = \tfrac12\|Lx\|$ on a log scale
+# (boundary vertices grey: there it is an artefact of the cut one-ring). Each view's colour
+# range is its own central 98 %: read the values on the colour bar.
+
+# %%
+from IPython.display import display  # noqa: E402
+from meshlap.report.view import smoothing_views  # noqa: E402
+
+for m in data:
+    row = info[m.name]["lams"][1]
+    r = runs[(m.name, row["lam"])]
+    assert r["failed"] is None, (m.name, r["failed"])  # the middle λ smooths without collapsing
+    P = r["snaps"][iterations[-1]]
+    cameras = list(dict.fromkeys([views[m.short_name][0], "front", "top"]))
+    for v in smoothing_views(m.V, P, m.F, h=np.sqrt(info[m.name]["h2"]), views=cameras,
+                             title=m.short_name,
+                             after=f"{iterations[-1]} implicit steps, "
+                                   f"λ = {results.format_number(row['over_h2'])} h̄², operator refreshed"):
+        display(v)
+
+# %% [markdown]
 # ## Refreshed against fixed operator, with and without volume preservation
 # The four combinations for every λ, after the largest iteration count.
 
