@@ -82,15 +82,18 @@ ifeq ($(filter help setup system-deps clean lint unit test,$(MAKECMDGOALS)),)
 endif
 
 # The layout rules (figures inside the text block, labels >= 7 pt, none after the bibliography,
-# cited in order and within a page, no "between 38 and 38") are checked on every build and each
-# break is printed. The quick build must pass them (tests/test_pipeline.py); the full build still
-# breaks the within-a-page rule in sections 4-5 (their figures outweigh their text), so here the
-# check reports without failing. LAYOUT_STRICT=1 makes it fail.
-LAYOUT_STRICT ?= 0
+# cited in order and within a page, no "between 38 and 38") are checked on every build: each
+# break is printed and fails the build, full or quick (tests/test_pipeline.py checks the quick
+# PDF too); the failed PDF is renamed *.layout-failed.pdf, so the next make builds it again.
+# LAYOUT_STRICT=0 prints the breaks and keeps the PDF, for a draft.
+LAYOUT_STRICT ?= 1
 $(PDF): $(REPORTSRC) $(RESULTS) $(STAMP)
 	@$(PY) -m meshlap pdf --figures $(FIGURES) --out $@
 	@$(PY) -m meshlap.report.layout $@ $(FIGURES) || \
-	  { echo "layout: the PDF breaks the rules above"; test "$(LAYOUT_STRICT)" != 1; }
+	  { echo "layout: the PDF breaks the rules above"; \
+	    if [ "$(LAYOUT_STRICT)" = 1 ]; then mv -f $@ $(basename $@).layout-failed.pdf; \
+	      echo "layout: kept as $(basename $@).layout-failed.pdf (LAYOUT_STRICT=0 keeps the PDF)"; \
+	      exit 1; fi; }
 
 # The HTML edition: a page per executed notebook, plotly.js and MathJax once in _static/, an
 # index linking the pages and the PDF. A page is redone when its notebook reran.

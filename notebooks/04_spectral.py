@@ -128,9 +128,14 @@ fig.tight_layout()
 figures.save_figure(fig, f"{out_dir}/spectrum.png")
 figures.show_in_notebook(f"{out_dir}/spectrum.png")
 tail = slice(max(1, k_max // 2), k_max)
+settled = slice(min(19, k_max - 2), None)  # ratio[j] is index j + 1: from index 20 on
 weyl_summary = {"area": area, "ratio_last": float(ratio[-1]),
                 "ratio_tail_mean": float(np.mean(lam[tail] / weyl[tail])),
-                "lambda_last": float(lam[-1])}
+                "lambda_last": float(lam[-1]),
+                "ratio_min": float(ratio.min()), "ratio_min_index": int(np.argmin(ratio) + 1),
+                "settled_from": int(settled.start + 1),
+                "settled_min": float(ratio[settled].min()),
+                "settled_max": float(ratio[settled].max())}
 weyl_summary
 
 # %% [markdown]
@@ -169,7 +174,7 @@ for view in views:  # one row per view
     for j in shown:
         images.append(render.render(V, F, colors=Phi[:, j], clip=(-c, c), cmap="RdBu_r",
                                     view=view, size=(360, 540)))
-        titles.append(f"φ{j}" + (" · other side" if view != views[0] else ""))
+        titles.append(f"φ{j}" if view == views[0] else "")  # rows: the caption names them
 figures.panel(images, ncols=len(shown), titles=titles, path=f"{out_dir}/eigenvectors.png",
               colorbar=dict(cmap="RdBu_r", clip=(-c, c), label="φ (1/length)", extend="both"),
               fontsize=30)
@@ -177,8 +182,9 @@ figures.show_in_notebook(f"{out_dir}/eigenvectors.png")
 
 # %% [markdown]
 # ## Reconstructions
-# $X_k = \Phi_k\Phi_k^\top M X$ (top, two views) against the original's
-# $\sum_{i<k}(x^\top\varphi_i)\varphi_i$ (bottom), which leaves out $M$.
+# $X_k = \Phi_k\Phi_k^\top M X$ (top) against the original's
+# $\sum_{i<k}(x^\top\varphi_i)\varphi_i$ (bottom), which leaves out $M$; then $X_k$ from
+# the other side.
 
 # %%
 MX = M @ V
@@ -191,17 +197,18 @@ def recon(k, plain=False):
 
 
 ks = [k for k in recon_ks if k <= k_max]
-images, titles = [], []
-for view in views:
-    for k in ks:
-        images.append(render.render(recon(k), F, view=view, size=(360, 540)))
-        titles.append(f"k = {k}")
-for k in ks:
-    images.append(render.render(recon(k, plain=True), F, view=views[0], size=(360, 540)))
-    titles.append(f"k = {k}, no M")
+# The report's figure: both reconstructions from the first view; the other side of X_k is a
+# figure of its own, for the notebook and the HTML edition.
+images = [render.render(recon(k), F, view=views[0], size=(360, 540)) for k in ks]
+images += [render.render(recon(k, plain=True), F, view=views[0], size=(360, 540)) for k in ks]
+titles = [f"k = {k}" for k in ks] + ["no M"] * len(ks)  # a column's k is the one above
 figures.panel(images, ncols=len(ks), titles=titles, path=f"{out_dir}/reconstructions.png",
-              fontsize=30)
+              fontsize=27)
 figures.show_in_notebook(f"{out_dir}/reconstructions.png")
+figures.panel([render.render(recon(k), F, view=v, size=(360, 540)) for v in views[1:] for k in ks],
+              ncols=len(ks), titles=[f"k = {k}" for k in ks] * (len(views) - 1),
+              path=f"{out_dir}/reconstructions_other_side.png", fontsize=27)
+figures.show_in_notebook(f"{out_dir}/reconstructions_other_side.png")
 
 # %% [markdown]
 # ## The eigenvectors and a reconstruction, to turn and zoom

@@ -153,11 +153,17 @@ for m in data:
         }
 
 # %%
-grid_figures = []
+def short_label(row, state):
+    """Three short lines: a title that fits a panel of a six-column grid at 7 pt."""
+    return (f"λ = {results.format_number(row['lam'])}\n"
+            f"{results.format_number(row['over_stable'])} λs\n{state}")
+
+
+grid_figures, side_by_side = [], []
 for m in data:
     for k, view in enumerate(views[m.short_name]):
         view = tuple(view) if isinstance(view, list) else view
-        items, titles = [], []
+        items, titles, short = [], [], []
         for row in info[m.name]["lams"]:
             run = runs[(m.name, row["lam"])]
             for i in iterations:
@@ -165,11 +171,18 @@ for m in data:
                 state = f"{i} it." if run["failed"] is None or i < run["failed"] else \
                     f"overflow at it. {run['failed']}"
                 titles.append(f"{lam_label(row)}\n{state}")
+                short.append(short_label(row, state))
         path = f"{out_dir}/grid_{m.short_name}_{k}.png"
         figures.panel(items, ncols=len(iterations), titles=titles, size=(420, 420),
                       fontsize=10, path=path)
         figures.show_in_notebook(path)
         grid_figures.append(path)
+        if k == 0:
+            side_by_side.append((items, short))
+# The report's figure: both meshes in one grid, one print scale (the per-mesh grids above,
+# with their longer titles and second views, stay in the notebook and the HTML edition).
+figures.side_by_side(side_by_side, f"{out_dir}/grid.png", ncols=len(iterations),
+                     names=[m.short_name for m in data])
 
 # %% [markdown]
 # ## Against the iterations
@@ -211,7 +224,7 @@ for m in data:
 top = max(float(np.percentile(f, 98)) for f in drift_fields)
 figures.field_figure(drift_meshes, drift_fields, f"{out_dir}/drift.png", titles=drift_titles,
                      views=["iso"], label="tangential displacement / h̄",
-                     clips=[(0.0, top)] * len(drift_fields), ncols=2)
+                     clips=[(0.0, top)] * len(drift_fields), ncols=len(drift_fields))
 drift
 
 # %% [markdown]
@@ -242,6 +255,8 @@ for m in data:
                                np.linalg.norm(P[bnd] - m.V[bnd], axis=1).mean()
                                / np.sqrt(info[m.name]["h2"]))}
             bnd_items.append(dict(V=P, F=m.F, view="iso"))
+            if fix is not None:  # the interactive view shows the open mesh with this boundary
+                smoothed[m.name] = P
             bnd_titles.append(f"{m.short_name}\n{label} boundary, {n_long} it.")
         boundary_rows.append(brow)
 if bnd_items:
@@ -255,10 +270,11 @@ operator_rows, boundary_rows
 # %% [markdown]
 # ## The input and the smoothed meshes, to turn and zoom
 # Each mesh before and after the refreshed run above (half its stable step, the largest
-# iteration count); the menu at the top left switches the field: the displacement from the
-# input in units of $\bar h$, and the mean curvature $H = \tfrac12\|Lx\|$ on a log scale
-# (boundary vertices grey: there it is an artefact of the cut one-ring). Each view's colour
-# range is its own central 98 %: read the values on the colour bar.
+# iteration count; the open mesh with its boundary fixed, since a free one contracts). The menu
+# at the top left switches the field: the displacement from the input in units of $\bar h$,
+# and the mean curvature $H = \tfrac12\|Lx\|$ on a log scale (boundary vertices grey: there
+# it is an artefact of the cut one-ring). Each view's colour range is its own central 98 %:
+# read the values on the colour bar.
 
 # %%
 from IPython.display import display  # noqa: E402
@@ -270,7 +286,8 @@ for m in data:
     for v in smoothing_views(m.V, P, m.F, h=np.sqrt(info[m.name]["h2"]), views=cameras,
                              title=m.short_name,
                              after=f"{n_long} explicit iterations, "
-                                   f"{results.format_number(compare_step)} λs, operator refreshed"):
+                                   f"{results.format_number(compare_step)} λs, operator refreshed"
+                                   + ("" if info[m.name]["closed"] else ", boundary fixed")):
         display(v)
 
 # %% [markdown]

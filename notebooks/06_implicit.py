@@ -106,8 +106,9 @@ def shown(P, m, view):
     img = Image.new("RGB", (420, 420), "white")
     # plain ASCII: the bitmap font has no × or superscripts
     text = f"collapsed:\narea {ratio:.2g}\nof the input's"
+    # 44 px: 8 pt when the six-column grid of the report prints this 420-px panel 2.8 cm wide
     ImageDraw.Draw(img).multiline_text((210, 210), text, fill=(40, 40, 40), anchor="mm",
-                                       align="center", font=ImageFont.load_default(size=30))
+                                       align="center", font=ImageFont.load_default(size=44))
     return np.asarray(img)
 
 
@@ -125,10 +126,11 @@ for m in data:
                            "after": {str(i): r["hist"][i - 1] for i in iterations
                                   if i <= len(r["hist"])}}
 
+side_by_side = []
 for m in data:
     for k, view in enumerate(views[m.short_name]):
         view = tuple(view) if isinstance(view, list) else view
-        items, titles = [], []
+        items, titles, short = [], [], []
         for row in info[m.name]["lams"]:
             r = runs[(m.name, row["lam"])]
             for i in iterations:
@@ -136,10 +138,21 @@ for m in data:
                 state = (f"{i} it." if r["failed"] is None or i < r["failed"]
                          else f"singular at it. {r['failed']}: it. {r['failed'] - 1} shown")
                 titles.append(f"{lam_label(row)}\n{state}")
+                # three short lines, to fit a panel of the six-column grid at 7 pt
+                short.append(f"λ = {results.format_number(row['lam'])}\n"
+                             f"{results.format_number(row['over_h2'])} h̄²\n"
+                             + (f"{i} it." if r["failed"] is None or i < r["failed"]
+                                else f"it. {r['failed'] - 1}, singular"))
         path = f"{out_dir}/grid_{m.short_name}_{k}.png"
         figures.panel(items, ncols=len(iterations), titles=titles, size=(420, 420), fontsize=10,
                       path=path)
         figures.show_in_notebook(path)
+        if k == 0:
+            side_by_side.append((items, short))
+# The report's figure: both meshes in one grid at one print scale (the per-mesh grids above,
+# with their longer titles and second views, stay in the notebook and the HTML edition).
+figures.side_by_side(side_by_side, f"{out_dir}/grid.png", ncols=len(iterations),
+                     names=[m.short_name for m in data])
 
 plots.measure_curves([{"title": m.short_name, "runs": [
     {"label": f"{results.format_number(row['over_h2'])} h̄²",
@@ -148,11 +161,13 @@ plots.measure_curves([{"title": m.short_name, "runs": [
 
 # %% [markdown]
 # ## The input and the smoothed meshes, to turn and zoom
-# Each mesh before and after 10 steps of the grid's middle λ (operator refreshed, no
-# rescaling, as above); the menu at the top left switches the field: the displacement from the
-# input in units of $\bar h$, and the mean curvature $H = \tfrac12\|Lx\|$ on a log scale
-# (boundary vertices grey: there it is an artefact of the cut one-ring). Each view's colour
-# range is its own central 98 %: read the values on the colour bar.
+# Each mesh before and after 10 steps of the grid's middle λ: the closed one with the operator
+# refreshed and no rescaling, as above; the open one with its boundary fixed, since a free
+# boundary contracts (measured below). The menu at the top left switches the field: the
+# displacement from the input in units of $\bar h$, and the mean curvature
+# $H = \tfrac12\|Lx\|$ on a log scale (boundary vertices grey: there it is an artefact of the
+# cut one-ring). Each view's colour range is its own central 98 %: read the values on the
+# colour bar.
 
 # %%
 from IPython.display import display  # noqa: E402
@@ -160,14 +175,18 @@ from meshlap.report.view import smoothing_views  # noqa: E402
 
 for m in data:
     row = info[m.name]["lams"][1]
-    r = runs[(m.name, row["lam"])]
-    assert r["failed"] is None, (m.name, r["failed"])  # the middle λ smooths without collapsing
+    if info[m.name]["closed"]:
+        r, how = runs[(m.name, row["lam"])], "operator refreshed, no rescaling"
+    else:  # a free boundary contracts (below): the open mesh is shown with its boundary fixed
+        r, how = run(m, row["lam"], iterations[-1],
+                     fixed=topology.boundary_vertices(m.F, len(m.V))), "boundary fixed"
+    assert r["failed"] is None, (m.name, r["failed"])
     P = r["snaps"][iterations[-1]]
     cameras = list(dict.fromkeys([views[m.short_name][0], "front", "top"]))
     for v in smoothing_views(m.V, P, m.F, h=np.sqrt(info[m.name]["h2"]), views=cameras,
                              title=m.short_name,
                              after=f"{iterations[-1]} implicit steps, "
-                                   f"λ = {results.format_number(row['over_h2'])} h̄², operator refreshed"):
+                                   f"λ = {results.format_number(row['over_h2'])} h̄², {how}"):
         display(v)
 
 # %% [markdown]
@@ -277,6 +296,12 @@ for m in data:
     assert small["original"]["after"][str(iterations[-1])]["displacement"] < 0.1
     assert all(r["solver"] == ("cg" if r["kappa"] <= smoothing.CG_KAPPA_MAX else "direct")
                for r in rows)
+for m in data:  # the middle λ, refreshed and not rescaled: smoother and smaller at every step
+    after = info[m.name]["lams"][1]["original"]["after"]
+    steps = [info[m.name]["input"]] + [after[str(i)] for i in iterations]
+    if info[m.name]["closed"]:
+        assert all(b["dihedral"] < a["dihedral"] for a, b in zip(steps, steps[1:], strict=False))
+        assert all(b["volume"] < a["volume"] for a, b in zip(steps, steps[1:], strict=False))
 for v in variants:  # the fixed operator never fails; with preservation the volume/area is kept
     for key in ("fixed_free", "fixed_kept"):
         assert v[key]["failed_at"] is None, v

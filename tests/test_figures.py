@@ -16,7 +16,7 @@ from meshlap import shapes
 from meshlap.report import results
 from meshlap.report.colors import clip_range
 from meshlap.report.experiments import NamedMesh
-from meshlap.report.figures import field_figure, save_figure
+from meshlap.report.figures import field_figure, join_grids, save_figure, side_by_side
 from PIL import Image
 
 
@@ -239,3 +239,32 @@ def test_crop_around_keeps_the_neighbourhood_and_indexes_fields():
     # points all round the mesh keep all of it
     Vall, Fall, _ = crop_around(V, F, V)
     assert len(Vall) == len(V) and len(Fall) == len(F)
+
+
+# ------------------------------------------------------------------------------------------------
+# join_grids
+
+
+def test_join_grids_sets_grids_side_by_side_row_by_row():
+    a = ([f"a{k}" for k in range(6)], [f"ta{k}" for k in range(6)])  # 2 rows of 3
+    b = ([f"b{k}" for k in range(6)], [f"tb{k}" for k in range(6)])
+    items, titles = join_grids([a, b], ncols=3)
+    assert items == ["a0", "a1", "a2", "b0", "b1", "b2", "a3", "a4", "a5", "b3", "b4", "b5"]
+    assert titles == ["t" + x for x in items]  # each title stays with its item
+    assert join_grids([a], ncols=3) == a
+    with pytest.raises(ValueError, match="^grids: "):
+        join_grids([a, (a[0][:3], a[1][:3])], ncols=3)  # a row short
+    with pytest.raises(ValueError, match="^grids: "):
+        join_grids([a], ncols=4)  # not full rows
+    with pytest.raises(ValueError, match="^ncols: "):
+        join_grids([], ncols=3)
+
+
+def test_side_by_side_draws_the_grids_in_one_figure(tmp_path):
+    cell = np.full((20, 30, 3), 200, np.uint8)
+    grid = ([cell] * 4, ["a", "b", "c", "d"])  # two rows of two
+    side_by_side([grid, grid], tmp_path / "g.png", ncols=2, names=["m1", "m2"], size=(30, 20))
+    with Image.open(tmp_path / "g.png") as img:
+        width, height = img.size
+    assert width > 4 * 30 and width < 5 * 30 + 200  # four columns and the margins
+    assert height > 2 * 20

@@ -37,18 +37,19 @@ EXPECTED = {
         "keys": ["agreement", "sphere", "boundary", "operator_checks"],
     },
     "04_spectral": {
-        "figures": ["spectrum.png", "eigenvectors.png", "reconstructions.png", "error_vs_k.png",
-                    "ringing_step.png", "ringing_shape.png"],
+        "figures": ["spectrum.png", "eigenvectors.png", "reconstructions.png",
+                    "reconstructions_other_side.png", "error_vs_k.png", "ringing_step.png",
+                    "ringing_shape.png"],
         "keys": ["checks", "weyl", "sphere", "curve", "gram", "ringing", "at_k_max"],
     },
     "05_explicit": {
-        "figures": ["grid_sphere_0.png", "grid_plane_0.png", "curves.png", "drift.png",
-                    "boundary.png"],
+        "figures": ["grid.png", "grid_sphere_0.png", "grid_plane_0.png", "curves.png",
+                    "drift.png", "boundary.png"],
         "keys": ["meshes_info", "confirm", "drift", "operator", "boundary"],
     },
     "06_implicit": {
-        "figures": ["grid_sphere_0.png", "grid_plane_0.png", "curves.png", "boundary.png",
-                    "equal_smoothing.png"],
+        "figures": ["grid.png", "grid_sphere_0.png", "grid_plane_0.png", "curves.png",
+                    "boundary.png", "equal_smoothing.png"],
         "keys": ["meshes_info", "variants", "boundary", "equal"],
     },
 }

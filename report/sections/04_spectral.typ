@@ -60,7 +60,10 @@ the basis; timings here are of uncached runs. The hierarchical subspace iteratio
 #D.checks.k smallest pairs have a largest relative residual of #D.checks.residual and
 $norm(Phi^top M Phi - I)_max =$ #(D.checks.orthogonality)\; $lambda_0 =$ #D.checks.lambda_0 with a
 constant $phi_0$. @fig-spectrum compares the spectrum with Weyl's law: over the upper half of the
-computed range $lambda_i slash (4 pi i slash A)$ averages #D.weyl.ratio_tail_mean.
+computed range $lambda_i slash (4 pi i slash A)$ averages #D.weyl.ratio_tail_mean. The law is
+asymptotic: it fixes the growth rate from the area alone, while the lowest modes depend on the
+shape. Here the ratio is smallest, #D.weyl.ratio_min, at $i =$ #D.weyl.ratio_min_index, and from
+$i =$ #D.weyl.settled_from on it stays #span(D.weyl.settled_min, D.weyl.settled_max).
 
 #nbfig("04_spectral", "spectrum.png",
   [Left: the #D.checks.k smallest eigenvalues against Weyl's law $4 pi i slash A$. Right: their
@@ -91,7 +94,8 @@ mesh's smaller parts.
 
 #nbfig("04_spectral", "eigenvectors.png",
   [Eigenvectors $phi_i$ ($M$-normalised, units 1/length) on one diverging colour map (red–blue,
-  "RdBu"), symmetric about 0 and shared by all panels; two opposite views (rows).],
+  "RdBu"), symmetric about 0 and shared by all panels. Top row: the armadillo's face; bottom
+  row: the same eigenvectors from behind.],
   label: <fig-modes>)
 
 *Reconstruction.* @fig-recon shows $X_k$ of @eq-proj for $k in {#D.recon_ks.join(", ")}$, and
@@ -102,9 +106,9 @@ at $k =$ #K.k, and the one-sided Hausdorff distance to #(K.hausdorff_M)\; the $M
 decreases at every $k$, as a projection's must.
 
 #nbfig("04_spectral", "reconstructions.png",
-  [Top two rows: $X_k = Phi_k Phi_k^top M X$, two opposite views. Bottom row: the original's
-  $sum_(i<k) (x^top phi_i) phi_i$ without $M$ (the renderer frames each mesh, hiding its
-  global scale).], label: <fig-recon>)
+  [Top row: $X_k = Phi_k Phi_k^top M X$. Bottom row: the original's $sum_(i<k) (x^top phi_i)
+  phi_i$ without $M$ (the renderer frames each mesh, hiding its global scale). The notebook
+  also shows $X_k$ from behind.], label: <fig-recon>)
 
 #nbfig("04_spectral", "error_vs_k.png",
   [Reconstruction error against $k$, over the bounding-box diagonal: RMS vertex distance (left)

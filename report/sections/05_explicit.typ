@@ -104,24 +104,21 @@ $#C0.lams.at(2).over_stable lambda_s$ it moves the vertices by
 #C0.lams.at(2).refreshed.after.at(str(last)).displacement $macron(h)$ on average in #last iterations,
 the "changes are not very noticeable" case.
 
-#nbfig("05_explicit", "grid_" + c0.short + "_0.png",
-  [Explicit smoothing of #c0.short with the operator refreshed every iteration: rows $lambda$
-  (with its multiple of $lambda_s$ and of $macron(h)^2$), columns the iteration count. Above
-  $lambda_s$ the mesh crumples.], width: 82%, label: <fig-explicit-grid>)
+#nbfig("05_explicit", "grid.png",
+  [Explicit smoothing with the operator refreshed every iteration, #c0.short (left three
+  columns) and #o0.short (right three, boundary free): rows $lambda$ (with its multiple of
+  the mesh's $lambda_s$), columns the iteration count. Above $lambda_s$ the mesh crumples.],
+  label: <fig-explicit-grid>)
 
 
 *The plane.* On #o0.short the original's middle value is #O0.lams.at(1).over_stable $lambda_s$:
-unstable from the start, which is the boundary "problems" of its Figure 14 — not a boundary
+unstable from the start, which is the boundary "problems" of its figure 14 — not a boundary
 effect. The smallest, #O0.lams.at(2).over_stable $lambda_s$, is stable for the input, yet with the
-operator refreshed and the boundary free it goes wrong too (@fig-explicit-plane): the free boundary
+operator refreshed and the boundary free it goes wrong too (@fig-explicit-grid, right): the free boundary
 contracts along its own curvature, the triangles at it shrink and sharpen, and $lambda_s$ of the
 current mesh falls below $lambda$ — after #its.at(0) iterations $lambda$ is
 #O0.lams.at(2).refreshed.lam_over_current_stable.at(str(its.at(0))) times the current limit. The
 bound of @eq-stable holds for the mesh it is computed on; a refreshed flow must keep checking it.
-
-#nbfig("05_explicit", "grid_" + o0.short + "_0.png",
-  [Explicit smoothing of the open mesh #o0.short, operator refreshed, boundary free.],
-  width: 82%, label: <fig-explicit-plane>)
 
 == Along the iterations
 
@@ -136,7 +133,9 @@ the original saw ("the scale of the model will become smaller").
 
 #nbfig("05_explicit", "curves.png",
   [Measures against the iteration for every $lambda$ of the grid (legend: $lambda slash
-  lambda_s$); volume and area axes are scaled to the stable runs.], label: <fig-explicit-curves>)
+  lambda_s$): volume or area relative to the input, mean vertex displacement and RMS distance
+  to the best-fit plane over $macron(h)$, mean dihedral angle; log axes but the volume's and
+  area's, which are scaled to the stable runs.], label: <fig-explicit-curves>)
 
 == Uniform against cotangent, fixed against refreshed, free against fixed boundary
 
@@ -153,7 +152,7 @@ discretisation.
 #nbfig("05_explicit", "drift.png",
   [Tangential part of the displacement after #drift(0).iterations iterations, in units of
   $macron(h)$, uniform (left) against cotangent (right) operator, one linear colour scale for all
-  panels.], width: 70%, label: <fig-explicit-drift>)
+  panels.], label: <fig-explicit-drift>)
 
 *Refreshing the operator.* At half the stable step for #last iterations, refreshing the operator
 (curvature flow) against holding the input's (linear diffusion) gives a mean dihedral angle of

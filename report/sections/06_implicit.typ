@@ -12,6 +12,10 @@
 #let V(name, k) = D.variants.filter(v => v.name == name).at(k)
 #let E0 = D.equal.at(0)
 #let E1 = D.equal.at(1)
+// The original's middle λ on each mesh, operator refreshed and no rescaling (as it ran it).
+#let C0M = C0.lams.at(1).original
+#let O0M = O0.lams.at(1).original
+#let o0_collapsed = N.meshes_info.at(1).lams.at(1).original.after.at(str(N.iterations.last())).area < 0.01
 
 = Implicit Laplacian smoothing <sec-implicit>
 
@@ -67,15 +71,16 @@ shrinks the mesh by a large factor; since $lambda$ is a length², the next step 
 relative to the mesh. The flow collapses the mesh to a point, its areas underflow, and the system
 becomes singular: at step #C0.lams.at(0).original.failed_at on #c0.short and
 #O0.lams.at(0).original.failed_at on #o0.short. This is the original's "invalid values at high
-iteration times" (its Figure 15 d), which its per-face loop met as divisions by $tan 0$. Our solver
+iteration times" (its figure 15 d), which its per-face loop met as divisions by $tan 0$. Our solver
 stops there with `SmoothingError`, naming the step. At the middle $lambda$ the flow smooths well in
 a few steps; the smallest does almost nothing in 10 (mean displacement
 #C0.lams.at(2).original.after.at(last).displacement $macron(h)$).
 
-#nbfig("06_implicit", "grid_" + c0.short + "_0.png",
-  [Implicit smoothing of #c0.short, operator refreshed, no rescaling: rows $lambda$ (with its
-  multiples of $lambda_s$ and $macron(h)^2$), columns the number of steps. A collapsed mesh is
-  replaced by its area.], width: 82%, label: <fig-implicit-grid>)
+#nbfig("06_implicit", "grid.png",
+  [Implicit smoothing with the operator refreshed and no rescaling, #c0.short (left three
+  columns) and #o0.short (right three, boundary free): rows the original's $lambda$ for each
+  mesh (with its multiple of $macron(h)^2$), columns the number of steps. A collapsed mesh is
+  replaced by its area.], label: <fig-implicit-grid>)
 
 
 == Fixed or refreshed operator, volume kept or not
@@ -108,9 +113,22 @@ large a refreshed step, not from the rescaling.
   area (open mesh) relative to the input: operator refreshed or fixed, volume (area) kept or not.],
 ) <tab-implicit-variants>
 
+@fig-implicit-curves follows the original's runs of @fig-implicit-grid step by step. At the
+middle $lambda$ ($#C0.lams.at(1).over_h2 macron(h)^2$) the mean dihedral angle of #c0.short
+falls from #C0.input.dihedral to #C0M.after.at("1").dihedral in the first step and to
+#C0M.after.at(last).dihedral after #last, while the volume falls to #C0M.after.at(last).volume
+of the input's: the refreshed flow shrinks at every step, since nothing rescales it. On
+#o0.short the middle $lambda$ ($#O0.lams.at(1).over_h2 macron(h)^2$) leaves
+#O0M.after.at("1").area of the area after one step and #O0M.after.at(last).area after
+#(last)#if o0_collapsed [: the free boundary pulls the plane together until it tangles (mean
+dihedral angle #O0M.after.at(last).dihedral), a collapse without a singular system, which fixing
+the boundary prevents (below)] else [: the free boundary contracts, which fixing it prevents
+(below)].
+
 #nbfig("06_implicit", "curves.png",
-  [Measures against the step for every $lambda$ of the grid (legend: $lambda slash macron(h)^2$);
-  curves end where a run became singular.], label: <fig-implicit-curves>)
+  [Measures against the step for every $lambda$ of the grid (legend: $lambda slash macron(h)^2$),
+  as in @fig-explicit-curves; curves end where a run became singular.],
+  label: <fig-implicit-curves>)
 
 *Free against fixed boundary.* On #o0.short with the boundary held fixed no run fails, at any
 $lambda$ of the grid: after #last steps of $lambda = #D.boundary.at(1).over_h2 macron(h)^2$ the

@@ -28,7 +28,8 @@ from meshlap.report.results import format_number
 from meshlap.validation import validate
 
 __all__ = ["panel", "field_figure", "colorbar_ticks", "crop_around", "view_towards",
-           "min_font_points", "save_png", "save_figure", "show_in_notebook"]
+           "min_font_points", "save_png", "save_figure", "show_in_notebook", "join_grids",
+           "side_by_side"]
 
 
 def save_png(path, rgba):
@@ -399,6 +400,42 @@ def show_in_notebook(path):
         return
     if get_ipython() is not None:
         display(Image(filename=str(path), width=900))
+
+
+def join_grids(grids, *, ncols):
+    """Several row-major grids of ``ncols`` columns set side by side: ``(items, titles)``.
+
+    Each grid is ``(items, titles)`` with the same number of rows; row ``r`` of the result is
+    row ``r`` of the first grid, then of the second, and so on, so :func:`panel` with
+    ``ncols=len(grids) * ncols`` draws them next to each other in one figure (one print scale,
+    one set of rows: what two meshes under the same settings need to be compared).
+    """
+    ncols = int(ncols)
+    if ncols < 1 or not grids:
+        raise ValueError(f"ncols: need at least one grid and one column, got {len(grids)} "
+                         f"grids of {ncols}")
+    rows = {len(items) for items, _ in grids}
+    if len(rows) != 1 or rows.pop() % ncols or any(len(t) != len(i) for i, t in grids):
+        raise ValueError("grids: every grid needs the same number of full rows, and one title "
+                         "per item")
+    nrows = len(grids[0][0]) // ncols
+    items, titles = [], []
+    for r in range(nrows):
+        for grid_items, grid_titles in grids:
+            items += grid_items[r * ncols:(r + 1) * ncols]
+            titles += grid_titles[r * ncols:(r + 1) * ncols]
+    return items, titles
+
+
+def side_by_side(grids, path, *, ncols, names, size=(420, 420), fontsize=14):
+    """One figure of several grids (:func:`join_grids`) under the line "a and b (left to right)".
+
+    At the defaults two grids of three 420-pixel columns print their 14 pt titles at 7.25 pt
+    across a 16.6 cm text block: a title line fits about 17 characters of its panel.
+    """
+    items, titles = join_grids(grids, ncols=ncols)
+    return panel(items, ncols=len(grids) * int(ncols), titles=titles, size=size,
+                 fontsize=fontsize, path=path, suptitle=" and ".join(names) + " (left to right)")
 
 
 def save_figure(fig, path, *, dpi=200):

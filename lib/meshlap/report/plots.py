@@ -12,13 +12,14 @@ from meshlap.report.figures import save_figure
 
 __all__ = ["MEASURE_LABELS", "measure_curves"]
 
-#: The measures plotted, in order, with their axis titles.
+#: The measures plotted, in order, with their panel titles: short enough that four panels a
+#: row, printed 16.6 cm wide, keep their 8 pt titles apart (the captions say "mean").
 MEASURE_LABELS = {
     "volume": "volume / input",
     "area": "area / input",
-    "displacement": "mean displacement / h̄",
-    "dihedral": "mean dihedral angle (rad)",
-    "plane_rms": "RMS to best-fit plane / h̄",
+    "displacement": "displacement / h̄",
+    "dihedral": "dihedral angle (rad)",
+    "plane_rms": "plane RMS / h̄",
 }
 _LOG = ("displacement", "plane_rms")
 
@@ -65,7 +66,8 @@ def measure_curves(rows, path, *, xlabel="iteration", logx=True, legend_title="�
                 lo, hi = min(calm), max(calm)
                 pad = 0.1 * (hi - lo) + 0.01
                 ax.set_ylim(lo - pad, hi + pad)
-            ax.set_title(f"{row['title']}: {MEASURE_LABELS[key]}", fontsize=8)
+            # the mesh on a line of its own: "mesh: measure" on one line overran its neighbour
+            ax.set_title(f"{row['title']}\n{MEASURE_LABELS[key]}", fontsize=8)
             ax.tick_params(labelsize=8)
             ax.set_xlabel(xlabel, fontsize=8)
         for c in range(len(present), ncols):
