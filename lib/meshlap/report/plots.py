@@ -73,7 +73,11 @@ def measure_curves(rows, path, *, xlabel="iteration", logx=True, legend_title="Î
         for c in range(len(present), ncols):
             axes[r, c].axis("off")
         off = any(not run.get("calm", True) for run in row["runs"])
-        axes[r, 0].legend(fontsize=7.5, title=legend_title + (" (some off scale)" if off else ""),
-                          title_fontsize=7.5)
+        # in the row's empty panel when it has one, where it hides no curve
+        handles, labels = axes[r, 0].get_legend_handles_labels()
+        spare = len(present) < ncols
+        axes[r, len(present) if spare else 0].legend(
+            handles, labels, loc="center" if spare else "best", fontsize=7.5,
+            title=legend_title + (" (some off scale)" if off else ""), title_fontsize=7.5)
     fig.tight_layout()
     return save_figure(fig, path)
