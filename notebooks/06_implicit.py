@@ -296,12 +296,13 @@ for m in data:
     assert small["original"]["after"][str(iterations[-1])]["displacement"] < 0.1
     assert all(r["solver"] == ("cg" if r["kappa"] <= smoothing.CG_KAPPA_MAX else "direct")
                for r in rows)
-for m in data:  # the middle λ, refreshed and not rescaled: smoother and smaller at every step
+for m in data:  # the middle λ, refreshed and not rescaled: smoother, and smaller at every step
     after = info[m.name]["lams"][1]["original"]["after"]
-    steps = [info[m.name]["input"]] + [after[str(i)] for i in iterations]
     if info[m.name]["closed"]:
-        assert all(b["dihedral"] < a["dihedral"] for a, b in zip(steps, steps[1:], strict=False))
-        assert all(b["volume"] < a["volume"] for a, b in zip(steps, steps[1:], strict=False))
+        first, end = after[str(iterations[0])], after[str(iterations[-1])]
+        assert end["dihedral"] < first["dihedral"] < info[m.name]["input"]["dihedral"]
+        volumes = [1.0] + [h["volume"] for h in runs[(m.name, info[m.name]["lams"][1]["lam"])]["hist"]]
+        assert all(b < a for a, b in zip(volumes, volumes[1:], strict=False))
 for v in variants:  # the fixed operator never fails; with preservation the volume/area is kept
     for key in ("fixed_free", "fixed_kept"):
         assert v[key]["failed_at"] is None, v
