@@ -107,7 +107,7 @@ checks
 # %%
 weyl = spectral.weyl_eigenvalues(area, k_max)
 idx = np.arange(k_max)
-fig = Figure(figsize=(6.3, 2.8))
+fig = Figure(figsize=(6.3, 2.35))
 ax = fig.subplots(1, 2)
 ax[0].plot(idx, lam, lw=1.2, label=r"$\lambda_i$ (this mesh)")
 ax[0].plot(idx, weyl, "--", lw=1, color="0.3", label=r"Weyl: $4\pi i/A$")
@@ -276,7 +276,7 @@ gram = {"norm2": float(np.linalg.norm(G - np.eye(k_max), 2)),
         "coherence": float(np.abs(G / np.outer(dG, dG) - np.eye(k_max)).max()),
         "mean_inverse_mass": float(np.mean(1.0 / M.diagonal()))}
 
-fig = Figure(figsize=(6.3, 2.7))
+fig = Figure(figsize=(6.3, 2.35))
 ax = fig.subplots(1, 2)
 kk = [r["k"] for r in curve]
 ax[0].loglog(kk, [r["rms_M"] for r in curve], lw=1.4, label=r"$\Phi_k\Phi_k^\top M X$")

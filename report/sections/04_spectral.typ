@@ -108,7 +108,8 @@ decreases at every $k$, as a projection's must.
 #nbfig("04_spectral", "reconstructions.png",
   [Top row: $X_k = Phi_k Phi_k^top M X$. Bottom row: the original's $sum_(i<k) (x^top phi_i)
   phi_i$ without $M$ (the renderer frames each mesh, hiding its global scale). The notebook
-  also shows $X_k$ from behind.], label: <fig-recon>)
+  also shows $X_k$ from behind.], width: calc.min(100%, D.recon_ks.len() * 12.5%),
+  label: <fig-recon>)
 
 #nbfig("04_spectral", "error_vs_k.png",
   [Reconstruction error against $k$, over the bounding-box diagonal: RMS vertex distance (left)

@@ -119,13 +119,19 @@ contracts along its own curvature, the triangles at it shrink and sharpen, and $
 current mesh falls below $lambda$ — after #its.at(0) iterations $lambda$ is
 #O0.lams.at(2).refreshed.lam_over_current_stable.at(str(its.at(0))) times the current limit. The
 bound of @eq-stable holds for the mesh it is computed on; a refreshed flow must keep checking it.
+#let cross = C0.lams.at(1).refreshed.lam_over_current_stable
+#let crossN = c0.lams.at(1).refreshed.lam_over_current_stable
+#if crossN.values().any(x => x != none and x > 1) [The same check on #c0.short finds its stable
+$lambda$ beyond the limit of the mesh it produces: #cross.at(str(its.at(1))) times the current
+$lambda_s$ after #its.at(1) iterations and #cross.at(str(last)) after #last.] else [On #c0.short the stable $lambda$ stays below the limit of the
+mesh it produces: #cross.at(str(last)) times the current $lambda_s$ after #last iterations.]
 
 == Along the iterations
 
-@fig-explicit-curves follows every run: the enclosed volume (closed mesh) or area (open mesh)
+Every run is followed by four measures: the enclosed volume (closed mesh) or area (open mesh)
 relative to the input, the mean vertex displacement in units of $macron(h)$, the mean dihedral
 angle between neighbouring faces (our smoothness measure: 0 on a plane) and, on the plane, the RMS
-distance to its least-squares plane, whose truth is 0. At the stable $#C0.lams.at(1).over_stable
+distance to its least-squares plane, whose truth is 0 (@fig-explicit-curves). At the stable $#C0.lams.at(1).over_stable
 lambda_s$ on #c0.short the dihedral angle falls from #C0.input.dihedral
 towards #C0.lams.at(1).refreshed.after.at(str(last)).dihedral rad while the volume drops to
 #C0.lams.at(1).refreshed.after.at(str(last)).volume of the input's: Laplacian smoothing shrinks, as
@@ -165,13 +171,14 @@ one assembly instead of #last and is the safer default for denoising.
 *The boundary.* Holding the #D.boundary.at(0).boundary_vertices boundary vertices of #o0.short
 fixed keeps the area at #D.boundary.at(0).fixed.area of the input's (free:
 #D.boundary.at(0).free.area) and the dihedral angle at #D.boundary.at(0).fixed.dihedral (free:
-#D.boundary.at(0).free.dihedral), with no ghost vertices (@fig-explicit-boundary). A fixed boundary
+#D.boundary.at(0).free.dihedral), with no ghost vertices. A fixed boundary
 also keeps its own noise: the RMS distance to the best-fit plane stays at
-#D.boundary.at(0).fixed.plane_rms $macron(h)$, set by the boundary's heights.
+#D.boundary.at(0).fixed.plane_rms $macron(h)$, set by the boundary's heights
+(@fig-explicit-boundary).
 
 #nbfig("05_explicit", "boundary.png",
   [#o0.short: the input, and #last iterations at half the stable step with the boundary free and
-  fixed.], width: 90%, label: <fig-explicit-boundary>)
+  fixed.], width: 70%, label: <fig-explicit-boundary>)
 
 == Where this differs from the original
 

@@ -140,7 +140,7 @@ the instability.
 
 #nbfig("06_implicit", "boundary.png",
   [#o0.short after #last implicit steps at the middle $lambda$ of the grid: boundary free (left;
-  area kept) and fixed (right).], width: 70%, label: <fig-implicit-boundary>)
+  area kept) and fixed (right).], width: 50%, label: <fig-implicit-boundary>)
 
 == Explicit against implicit at equal smoothing, and Taubin
 
@@ -162,10 +162,11 @@ similar mean dihedral angle (#E0.Taubin.dihedral against #E0.explicit.dihedral)]
 
 #nbfig("06_implicit", "equal_smoothing.png",
   [#c0.short at equal diffusion time: explicit, implicit in one and in ten steps (fixed
-  operator), ten refreshed steps, and Taubin's filter at the same step count.], width: 80%,
+  operator), ten refreshed steps, and Taubin's filter at the same step count.], width: 70%,
   label: <fig-equal>)
 
 #figure(
+  placement: auto,
   tbl((auto, auto, auto, auto, auto, auto),
     ([mesh], [method], [dihedral], [size], [from explicit ($macron(h)$)], [time (s)]),
     ..D.equal.map(row => {

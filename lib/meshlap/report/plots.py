@@ -47,7 +47,7 @@ def measure_curves(rows, path, *, xlabel="iteration", logx=True, legend_title="Î
     from matplotlib.figure import Figure  # not pyplot: figures made in a loop are freed
 
     ncols = max(sum(k in r["runs"][0]["history"][0] for k in MEASURE_LABELS) for r in rows)
-    fig = Figure(figsize=(6.5, 1.95 * len(rows)))
+    fig = Figure(figsize=(6.5, 1.65 * len(rows)))
     axes = fig.subplots(len(rows), ncols, squeeze=False)
     for r, row in enumerate(rows):
         present = [k for k in MEASURE_LABELS if k in row["runs"][0]["history"][0]]
