@@ -165,8 +165,9 @@ similar mean dihedral angle (#E0.Taubin.dihedral against #E0.explicit.dihedral)]
   operator), ten refreshed steps, and Taubin's filter at the same step count.], width: 70%,
   label: <fig-equal>)
 
+// top, never bottom: a bottom float could land under the bibliography's heading
 #figure(
-  placement: auto,
+  placement: top,
   tbl((auto, auto, auto, auto, auto, auto),
     ([mesh], [method], [dihedral], [size], [from explicit ($macron(h)$)], [time (s)]),
     ..D.equal.map(row => {
