@@ -81,6 +81,14 @@ def test_a_figure_after_the_bibliography(tmp_path, figdir):
     assert any("after the bibliography" in p for p in problems), problems
 
 
+def test_a_table_after_the_bibliography(tmp_path, figdir):
+    (tmp_path / "refs.bib").write_text("@book{k, author={A. B}, title={T}, year={2000}}\n")
+    body = (f"As @t shows @k. {TEXT}\n#bibliography(\"refs.bib\")\n#pagebreak()\n"
+            "#figure(table(columns: 2, [a], [1]), caption: [Late.]) <t>\n")
+    problems = layout.check_pdf(_pdf(tmp_path, body), figures_dir=tmp_path / "figs")
+    assert any("after the bibliography" in p for p in problems), problems
+
+
 def test_figures_cited_out_of_order_and_far_away(tmp_path, figdir):
     _plot(figdir / "a.png")
     body = ('#figure(image("figs/01_demo/a.png", width: 40%), caption: [One.]) <a>\n'

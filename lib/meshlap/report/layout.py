@@ -6,7 +6,7 @@
 - the smallest label of every figure prints at 7 pt or more: figures written by
   :mod:`meshlap.report.figures` record their dpi and smallest font in the PNG, and the image's
   printed width gives the scale (matched to the PNG by its pixel size);
-- no figure (image or caption) comes after the bibliography;
+- no figure (image or caption) or table comes after the bibliography;
 - figures are numbered in the order the text first cites them, and each sits within one page of
   that first citation;
 - no page but the last leaves more than a fifth of its text block empty at the bottom;
@@ -163,8 +163,8 @@ def check_pdf(pdf, *, figures_dir=None, margins_cm=(2.2, 2.4), min_font_pt=MIN_F
         # content stream, where floats may come last, so the heading's own page is not judged).
         late = range(bib_page + 1, len(texts))
         if any(im.page in late for im in images) or any(
-                re.search(r"Figure \d+:", texts[k]) for k in late):
-            problems.append(f"a figure comes after the bibliography (page {bib_page + 1})")
+                re.search(r"(?:Figure|Table)\s\d+:", texts[k]) for k in late):
+            problems.append(f"a figure or table comes after the bibliography (page {bib_page + 1})")
 
     caption_page, first_cite = {}, {}
     for k, t in enumerate(texts):
