@@ -145,4 +145,4 @@ lint: $(STAMP)
 # build/README.md is tracked; everything else under build/ is generated.
 CLEAN_BUILD = $(if $(filter .,$(OUT)),$(filter-out build/README.md,$(wildcard build/*)),$(OUT)/build)
 clean:
-	rm -rf $(CLEAN_BUILD) $(FIGURES)/[0-9]* $(FIGURES)/.[0-9]* $(PDF)
+	rm -rf $(CLEAN_BUILD) $(FIGURES)/[0-9]* $(FIGURES)/.[0-9]* $(PDF) $(basename $(PDF)).layout-failed.pdf
