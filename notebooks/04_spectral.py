@@ -42,6 +42,7 @@ quick_sm_cap_s = 5.0
 sm_finish_k = 10
 quick_sm_finish_k = 5
 cache_dir = "../build/eigenbasis-cache"
+view_max_faces = 30_000  # the interactive views are decimated above this (display only)
 
 # %%
 from meshlap.report import experiments
@@ -106,7 +107,7 @@ checks
 # %%
 weyl = spectral.weyl_eigenvalues(area, k_max)
 idx = np.arange(k_max)
-fig = Figure(figsize=(6.3, 2.8))
+fig = Figure(figsize=(6.3, 2.35))
 ax = fig.subplots(1, 2)
 ax[0].plot(idx, lam, lw=1.2, label=r"$\lambda_i$ (this mesh)")
 ax[0].plot(idx, weyl, "--", lw=1, color="0.3", label=r"Weyl: $4\pi i/A$")
@@ -127,9 +128,14 @@ fig.tight_layout()
 figures.save_figure(fig, f"{out_dir}/spectrum.png")
 figures.show_in_notebook(f"{out_dir}/spectrum.png")
 tail = slice(max(1, k_max // 2), k_max)
+settled = slice(min(19, k_max - 2), None)  # ratio[j] is index j + 1: from index 20 on
 weyl_summary = {"area": area, "ratio_last": float(ratio[-1]),
                 "ratio_tail_mean": float(np.mean(lam[tail] / weyl[tail])),
-                "lambda_last": float(lam[-1])}
+                "lambda_last": float(lam[-1]),
+                "ratio_min": float(ratio.min()), "ratio_min_index": int(np.argmin(ratio) + 1),
+                "settled_from": int(settled.start + 1),
+                "settled_min": float(ratio[settled].min()),
+                "settled_max": float(ratio[settled].max())}
 weyl_summary
 
 # %% [markdown]
@@ -168,7 +174,7 @@ for view in views:  # one row per view
     for j in shown:
         images.append(render.render(V, F, colors=Phi[:, j], clip=(-c, c), cmap="RdBu_r",
                                     view=view, size=(360, 540)))
-        titles.append(f"φ{j}" + (" · other side" if view != views[0] else ""))
+        titles.append(f"φ{j}" if view == views[0] else "")  # rows: the caption names them
 figures.panel(images, ncols=len(shown), titles=titles, path=f"{out_dir}/eigenvectors.png",
               colorbar=dict(cmap="RdBu_r", clip=(-c, c), label="φ (1/length)", extend="both"),
               fontsize=30)
@@ -176,8 +182,9 @@ figures.show_in_notebook(f"{out_dir}/eigenvectors.png")
 
 # %% [markdown]
 # ## Reconstructions
-# $X_k = \Phi_k\Phi_k^\top M X$ (top, two views) against the original's
-# $\sum_{i<k}(x^\top\varphi_i)\varphi_i$ (bottom), which leaves out $M$.
+# $X_k = \Phi_k\Phi_k^\top M X$ (top) against the original's
+# $\sum_{i<k}(x^\top\varphi_i)\varphi_i$ (bottom), which leaves out $M$; then $X_k$ from
+# the other side.
 
 # %%
 MX = M @ V
@@ -190,17 +197,42 @@ def recon(k, plain=False):
 
 
 ks = [k for k in recon_ks if k <= k_max]
-images, titles = [], []
-for view in views:
-    for k in ks:
-        images.append(render.render(recon(k), F, view=view, size=(360, 540)))
-        titles.append(f"k = {k}")
-for k in ks:
-    images.append(render.render(recon(k, plain=True), F, view=views[0], size=(360, 540)))
-    titles.append(f"k = {k}, no M")
+# The report's figure: both reconstructions from the first view; the other side of X_k is a
+# figure of its own, for the notebook and the HTML edition.
+images = [render.render(recon(k), F, view=views[0], size=(360, 540)) for k in ks]
+images += [render.render(recon(k, plain=True), F, view=views[0], size=(360, 540)) for k in ks]
+titles = [f"k = {k}" for k in ks] + ["no M"] * len(ks)  # a column's k is the one above
 figures.panel(images, ncols=len(ks), titles=titles, path=f"{out_dir}/reconstructions.png",
-              fontsize=30)
+              fontsize=27)
 figures.show_in_notebook(f"{out_dir}/reconstructions.png")
+figures.panel([render.render(recon(k), F, view=v, size=(360, 540)) for v in views[1:] for k in ks],
+              ncols=len(ks), titles=[f"k = {k}" for k in ks] * (len(views) - 1),
+              path=f"{out_dir}/reconstructions_other_side.png", fontsize=27)
+figures.show_in_notebook(f"{out_dir}/reconstructions_other_side.png")
+
+# %% [markdown]
+# ## The eigenvectors and a reconstruction, to turn and zoom
+# Drag to rotate, scroll to zoom; the menu at the top left switches the eigenvector. The colour
+# map and its symmetric range are those of the eigenvector figure above; the second mesh is
+# $X_k$ at the cut-off $k$ of the ringing comparison below, coloured by its distance to the
+# input. Both are decimated for display only (said in their titles): every number is computed
+# on the full mesh.
+
+# %%
+from IPython.display import display  # noqa: E402
+from meshlap.report.view import view  # noqa: E402
+
+view_modes = [j for j in (1, 2, 3, 10, 100) if j < k_max]
+mode_view = view(V, F, {f"φ{j}": Phi[:, j] for j in view_modes}, cmap="RdBu_r", clip=(-c, c),
+                 views=[*views, "iso"], title=f"{data.short_name}: eigenvectors (1/length)",
+                 max_faces=view_max_faces)
+assert all(np.allclose(mode_view.clips[f"φ{j}"], (-c, c)) for j in view_modes)
+display(mode_view)
+X_view = recon(cutoff_k)
+display(view(X_view, F, {"distance to the input / diagonal":
+                         np.linalg.norm(X_view - V, axis=1) / diag},
+             views=[*views, "iso"], title=f"{data.short_name}: X_k, k = {cutoff_k}",
+             max_faces=view_max_faces))
 
 # %% [markdown]
 # ## Error against k
@@ -244,7 +276,7 @@ gram = {"norm2": float(np.linalg.norm(G - np.eye(k_max), 2)),
         "coherence": float(np.abs(G / np.outer(dG, dG) - np.eye(k_max)).max()),
         "mean_inverse_mass": float(np.mean(1.0 / M.diagonal()))}
 
-fig = Figure(figsize=(6.3, 2.7))
+fig = Figure(figsize=(6.3, 2.35))
 ax = fig.subplots(1, 2)
 kk = [r["k"] for r in curve]
 ax[0].loglog(kk, [r["rms_M"] for r in curve], lw=1.4, label=r"$\Phi_k\Phi_k^\top M X$")

@@ -12,13 +12,14 @@ from meshlap.report.figures import save_figure
 
 __all__ = ["MEASURE_LABELS", "measure_curves"]
 
-#: The measures plotted, in order, with their axis titles.
+#: The measures plotted, in order, with their panel titles: short enough that four panels a
+#: row, printed 16.6 cm wide, keep their 8 pt titles apart (the captions say "mean").
 MEASURE_LABELS = {
     "volume": "volume / input",
     "area": "area / input",
-    "displacement": "mean displacement / h̄",
-    "dihedral": "mean dihedral angle (rad)",
-    "plane_rms": "RMS to best-fit plane / h̄",
+    "displacement": "displacement / h̄",
+    "dihedral": "dihedral angle (rad)",
+    "plane_rms": "plane RMS / h̄",
 }
 _LOG = ("displacement", "plane_rms")
 
@@ -46,7 +47,7 @@ def measure_curves(rows, path, *, xlabel="iteration", logx=True, legend_title="�
     from matplotlib.figure import Figure  # not pyplot: figures made in a loop are freed
 
     ncols = max(sum(k in r["runs"][0]["history"][0] for k in MEASURE_LABELS) for r in rows)
-    fig = Figure(figsize=(6.5, 1.95 * len(rows)))
+    fig = Figure(figsize=(6.5, 1.65 * len(rows)))
     axes = fig.subplots(len(rows), ncols, squeeze=False)
     for r, row in enumerate(rows):
         present = [k for k in MEASURE_LABELS if k in row["runs"][0]["history"][0]]
@@ -65,13 +66,18 @@ def measure_curves(rows, path, *, xlabel="iteration", logx=True, legend_title="�
                 lo, hi = min(calm), max(calm)
                 pad = 0.1 * (hi - lo) + 0.01
                 ax.set_ylim(lo - pad, hi + pad)
-            ax.set_title(f"{row['title']}: {MEASURE_LABELS[key]}", fontsize=8)
+            # the mesh on a line of its own: "mesh: measure" on one line overran its neighbour
+            ax.set_title(f"{row['title']}\n{MEASURE_LABELS[key]}", fontsize=8)
             ax.tick_params(labelsize=8)
             ax.set_xlabel(xlabel, fontsize=8)
         for c in range(len(present), ncols):
             axes[r, c].axis("off")
         off = any(not run.get("calm", True) for run in row["runs"])
-        axes[r, 0].legend(fontsize=7.5, title=legend_title + (" (some off scale)" if off else ""),
-                          title_fontsize=7.5)
+        # in the row's empty panel when it has one, where it hides no curve
+        handles, labels = axes[r, 0].get_legend_handles_labels()
+        spare = len(present) < ncols
+        axes[r, len(present) if spare else 0].legend(
+            handles, labels, loc="center" if spare else "best", fontsize=7.5,
+            title=legend_title + (" (some off scale)" if off else ""), title_fontsize=7.5)
     fig.tight_layout()
     return save_figure(fig, path)
