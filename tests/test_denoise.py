@@ -14,26 +14,8 @@ FILTERS = {"sun2007": denoise.sun2007, "bilateral_normal": denoise.bilateral_nor
 
 
 def box(n=16, *, jitter=0.3, seed=0):
-    """The cube [−1, 1]³, each side an n × n grid with jittered interior vertices (closed, χ = 2).
-
-    Each side is ``shapes.plane_grid`` placed on the cube, oriented outward; the sides' border
-    vertices sit at the same exact coordinates and are merged, so the 12 edges are sharp 90°
-    creases and the triangulation is irregular (jittered) away from them.
-    """
-    Vs, Fs, offset = [], [], 0
-    for i, (axis, sign) in enumerate((a, s) for a in range(3) for s in (1.0, -1.0)):
-        P, T = shapes.plane_grid(nx=n, ny=n, size=2.0, jitter=jitter, seed=seed + i)
-        Q = np.empty_like(P)
-        Q[:, axis] = sign
-        Q[:, [d for d in range(3) if d != axis]] = P[:, :2]
-        if face_normals(Q, T[:1])[0, axis] * sign < 0:
-            T = T[:, ::-1]
-        Vs.append(Q)
-        Fs.append(T + offset)
-        offset += len(Q)
-    V, F = np.concatenate(Vs), np.concatenate(Fs)
-    _, first, inverse = np.unique(V, axis=0, return_index=True, return_inverse=True)
-    return np.ascontiguousarray(V[first]), np.ascontiguousarray(inverse.ravel()[F])
+    """The test box: ``shapes.box`` (kept under this name for ``bench/denoise.py``)."""
+    return shapes.box(n=n, jitter=jitter, seed=seed)
 
 
 def implicit_smoothing(V, F, lam):

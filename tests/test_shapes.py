@@ -385,3 +385,84 @@ def test_uv_sphere_is_crowded_at_the_poles():
     P = V[F]
     lengths = np.linalg.norm(P[:, 1] - P[:, 0], axis=1)
     assert lengths.max() / lengths.min() > 10
+
+
+# ---------------------------------------------------------------------------------------------
+# Shapes with sharp creases: the box and the capped cylinder
+
+
+def _facet_normals(V, F):
+    n = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    return n / np.linalg.norm(n, axis=1, keepdims=True)
+
+
+@pytest.mark.parametrize("builder", [shapes.box, shapes.capped_cylinder])
+def test_creased_shapes_are_closed_manifold_spheres(builder):
+    from meshlap.mesh import check_mesh
+
+    V, F = builder(seed=3)
+    report = check_mesh(V, F)
+    assert report.watertight and report.manifold and report.oriented
+    assert euler_characteristic(F) == 2 and len(boundary_edges(F)) == 0
+    assert signed_volume(V, F) > 0  # outward
+    assert np.unique(F).size == len(V)
+
+
+def test_box_creases_are_right_angles_and_sides_flat():
+    from meshlap.metrics import dihedral_angles
+
+    n = 12
+    V, F = shapes.box(n=n, jitter=0.3, seed=1)
+    assert len(F) == 12 * (n - 1) ** 2
+    assert np.abs(V).max() == 1.0 and signed_volume(V, F) == pytest.approx(8.0, rel=1e-12)
+    # every face lies in a side of the cube: one coordinate is ±1 at its three corners
+    on_side = (np.abs(V[F]) == 1.0).all(axis=1).any(axis=1)
+    assert on_side.all()
+    angle, _ = dihedral_angles(V, F)
+    crease = angle > 45
+    assert crease.sum() == 12 * (n - 1)  # the 12 edges, n − 1 mesh edges each
+    assert np.allclose(angle[crease], 90.0, atol=1e-9)
+    assert np.allclose(angle[~crease], 0.0, atol=1e-9)
+
+
+def test_box_is_irregular():
+    from meshlap.geometry import edge_lengths
+
+    V, F = shapes.box(n=12, jitter=0.3)
+    lengths = edge_lengths(V, F).ravel()
+    assert lengths.std() / lengths.mean() > 0.1  # a jittered grid, not a regular one
+    V2, _ = shapes.box(n=12, jitter=0.3, seed=1)
+    assert not np.array_equal(V, V2)
+
+
+def test_capped_cylinder_on_its_surface_with_right_angle_rims():
+    from meshlap.metrics import dihedral_angles
+
+    r, h, nu = 0.5, 1.5, 32
+    V, F = shapes.capped_cylinder(radius=r, height=h, nu=nu, jitter=0.3, seed=2)
+    rho = np.hypot(V[:, 0], V[:, 1])
+    on_cap = np.isclose(np.abs(V[:, 2]), h / 2, rtol=0, atol=1e-15)
+    assert np.allclose(rho[~on_cap], r, rtol=1e-14)  # tube vertices on the cylinder
+    assert (rho[on_cap] <= r * (1 + 1e-14)).all()
+    N = _facet_normals(V, F)
+    cap_face = np.abs(N[:, 2]) > 1 - 1e-12
+    assert np.allclose(np.abs(N[cap_face, 2]), 1.0) and cap_face.sum() > 0
+    angle, pairs = dihedral_angles(V, F)
+    rim = cap_face[pairs[:, 0]] != cap_face[pairs[:, 1]]
+    assert rim.sum() == 2 * nu
+    assert np.allclose(angle[rim], 90.0, atol=1e-9)
+    caps = cap_face[pairs[:, 0]] & cap_face[pairs[:, 1]]
+    assert np.allclose(angle[caps], 0.0, atol=1e-9)  # flat caps
+    assert angle[~rim & ~caps].max() < 30.0  # the tube bends smoothly, no other crease
+    # the volume converges to π r² h from below (inscribed polygon)
+    assert 0.98 * np.pi * r**2 * h < signed_volume(V, F) < np.pi * r**2 * h
+
+
+def test_creased_shapes_registered():
+    for name in ("box", "capped-cylinder"):
+        V, F = shapes.procedural(name)
+        assert euler_characteristic(F) == 2
+    with pytest.raises(ValueError, match="^box: n must be an integer >= 3"):
+        shapes.box(n=2)
+    with pytest.raises(ValueError, match="^capped_cylinder: jitter"):
+        shapes.capped_cylinder(jitter=0.5)

@@ -13,6 +13,7 @@ Builders
 --------
 sphere, ellipsoid, torus, plane_grid, cylinder_open : analytic truth available
 bumpy_cube : closed genus-0 test surface, no analytic curvature
+box, capped_cylinder : closed, with sharp 90° creases, irregularly triangulated (denoising truth)
 
 ``PROCEDURAL`` maps a name to a zero-argument builder with defaults sized for the report's quick
 mode (a few thousand faces); ``procedural(name, **params)`` overrides those defaults.
@@ -30,7 +31,9 @@ from meshlap.validation import check_vertices
 __all__ = [
     "PROCEDURAL",
     "UnknownShapeError",
+    "box",
     "bumpy_cube",
+    "capped_cylinder",
     "cylinder_curvature",
     "cylinder_open",
     "ellipsoid",
@@ -514,6 +517,138 @@ def bumpy_cube(*, subdivisions=4, amplitude=0.1, frequency=3, roundness=8.0):
 
 
 # --------------------------------------------------------------------------------------------
+# Shapes with sharp creases (section 7's denoising truth)
+# --------------------------------------------------------------------------------------------
+
+
+def _merge_coincident(V, F):
+    """Merge vertices with bitwise-equal coordinates (the shared borders of glued patches)."""
+    _, first, inverse = np.unique(V, axis=0, return_index=True, return_inverse=True)
+    return _out(V[first], inverse.ravel()[F])
+
+
+def _orient(V, F, outward):
+    """Flip faces whose normal points against ``outward`` (m, 3) reference directions."""
+    P = V[F]
+    n = np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0])
+    flip = np.einsum("ij,ij->i", n, outward) < 0
+    F = F.copy()
+    F[flip] = F[flip][:, ::-1]
+    return F
+
+
+def box(*, n=16, jitter=0.3, seed=0):
+    """The cube [−1, 1]³, each side an n × n grid with jittered interior vertices (closed, χ = 2).
+
+    Each side is :func:`plane_grid` (``jitter`` × the spacing, its own seed ``seed + side``)
+    placed on the cube and oriented outward; the sides' border vertices sit at the same exact
+    coordinates and are merged. So the 12 edges are sharp 90° creases, every face lies exactly
+    in a side (the clean form is known: the distance to the cube), and away from the creases the
+    triangulation is irregular, so a filter cannot exploit a grid.
+
+    Parameters
+    ----------
+    n : int
+        Vertices along each edge, >= 3 (``6(n−1)² · 2`` faces).
+    jitter : float
+        As in :func:`plane_grid`, in ``[0, MAX_PLANE_JITTER)``.
+    seed : int
+
+    Returns
+    -------
+    V : (6(n−2)² + 12(n−2) + 8, 3) float64 array
+    F : (12 (n−1)², 3) int64 array
+        Outward; dihedral angle 90° across the 12 edges, 0 elsewhere.
+    """
+    _check_int("box", 3, n=n)
+    Vs, Fs, offset = [], [], 0
+    for i, (axis, sign) in enumerate((a, s) for a in range(3) for s in (1.0, -1.0)):
+        P, T = plane_grid(nx=n, ny=n, size=2.0, jitter=jitter, seed=seed + i)
+        Q = np.empty_like(P)
+        Q[:, axis] = sign
+        Q[:, [d for d in range(3) if d != axis]] = P[:, :2]
+        out = np.zeros((len(T), 3))
+        out[:, axis] = sign
+        Vs.append(Q)
+        Fs.append(_orient(Q, T, out) + offset)
+        offset += len(Q)
+    return _merge_coincident(np.concatenate(Vs), np.concatenate(Fs))
+
+
+def _disk_faces(ring, spacing, jitter, rng):
+    """Delaunay triangulation of a convex ``ring`` (k, 2) filled with jittered interior points."""
+    from scipy.spatial import Delaunay  # only the cylinder's caps need it
+
+    r = float(np.linalg.norm(ring, axis=1).max())
+    g = np.arange(-r, r + spacing, spacing)
+    X, Y = np.meshgrid(g, g, indexing="ij")
+    P = np.stack([X.ravel(), Y.ravel()], axis=1)
+    P = P + jitter * spacing * rng.uniform(-1.0, 1.0, P.shape)
+    # keep interior points half a spacing inside the rim: no sliver against the ring
+    P = P[np.linalg.norm(P, axis=1) < r - 0.5 * spacing]
+    pts = np.concatenate([ring, P])
+    return pts, Delaunay(pts).simplices.astype(np.int64)
+
+
+def capped_cylinder(*, radius=0.5, height=1.5, nu=64, nv=None, jitter=0.3, seed=0):
+    """A closed cylinder x² + y² <= radius², |z| <= height/2: a tube with two flat caps (χ = 2).
+
+    The tube has ``nu`` vertices on each ring and rings jittered along z (every interior ring)
+    and around the axis (all but the two rings next to the rims); each cap is the Delaunay
+    triangulation of its rim and a jittered square grid of interior points (spacing the rim's
+    edge length), so no triangulation follows a grid. Every vertex lies on the exact surface.
+    The faces between a rim and the next ring share the rim's angles, so they are vertical
+    rectangles' halves and the two rims are exact 90° creases; the tube's other edges bend by
+    about ``2π/nu``, the caps are flat.
+
+    Parameters
+    ----------
+    radius, height : float
+    nu : int
+        Vertices around each ring, >= 8.
+    nv : int, optional
+        Rings along the tube, >= 4; default such that the tube's cells are about square.
+    jitter : float
+        In [0, 0.3]: the jitter of the interior points as a fraction of the spacing.
+    seed : int
+
+    Returns
+    -------
+    V : (n, 3) float64 array
+    F : (m, 3) int64 array
+        Outward, closed, manifold.
+    """
+    _check_positive("capped_cylinder", radius=radius, height=height)
+    _check_int("capped_cylinder", 8, nu=nu)
+    nu = int(nu)
+    h = 2.0 * np.pi * radius / nu
+    nv = max(4, round(height / h) + 1) if nv is None else nv
+    _check_int("capped_cylinder", 4, nv=nv)
+    if not (0.0 <= jitter <= 0.3):
+        raise ValueError(f"capped_cylinder: jitter must be in [0, 0.3], got {jitter!r}")
+    nv = int(nv)
+    rng = np.random.default_rng(seed)
+    theta = np.broadcast_to(2.0 * np.pi * np.arange(nu) / nu, (nv, nu)).copy()
+    z = np.broadcast_to(np.linspace(-0.5 * height, 0.5 * height, nv)[:, None], (nv, nu)).copy()
+    dz = height / (nv - 1)
+    z[1:-1] += jitter * dz * rng.uniform(-1.0, 1.0, (nv - 2, nu))
+    theta[2:-2] += jitter * (2.0 * np.pi / nu) * rng.uniform(-1.0, 1.0, (nv - 4, nu))
+    tube = np.stack([radius * np.cos(theta), radius * np.sin(theta), z], axis=-1)
+    tube = tube.transpose(1, 0, 2).reshape(-1, 3)  # vertex i*nv + j: angle i, ring j
+    Vs, Fs = [tube], [_grid_faces(nu, nv, wrap_u=True, wrap_v=False)]
+    offset = len(tube)
+    for sign in (-1.0, 1.0):
+        rim = tube[(0 if sign < 0 else nv - 1)::nv, :2]
+        pts, T = _disk_faces(rim, h, jitter, rng)
+        Q = np.column_stack([pts, np.full(len(pts), sign * 0.5 * height)])
+        Q[: len(rim)] = tube[(0 if sign < 0 else nv - 1)::nv]  # bitwise the tube's rim
+        Vs.append(Q)
+        Fs.append(_orient(Q, T, np.broadcast_to([0.0, 0.0, sign], (len(T), 3))) + offset)
+        offset += len(Q)
+    return _merge_coincident(np.concatenate(Vs), np.concatenate(Fs))
+
+
+# --------------------------------------------------------------------------------------------
 # Registry
 # --------------------------------------------------------------------------------------------
 
@@ -534,6 +669,8 @@ _DEFAULTS = {
     "plane": (plane_grid, {"nx": 40, "ny": 40, "size": 1.0, "jitter": 0.2, "seed": 0}),  # 3042
     "bumpy-cube": (bumpy_cube, {"subdivisions": 4, "amplitude": 0.1, "frequency": 3}),  # 5120
     "cylinder": (cylinder_open, {"radius": 0.5, "height": 2.0, "nu": 64, "nv": 24}),  # 2944
+    "box": (box, {"n": 20, "jitter": 0.3, "seed": 0}),  # 4332
+    "capped-cylinder": (capped_cylinder, {"radius": 0.5, "height": 1.5, "nu": 48}),  # ~3700
 }
 
 #: name -> zero-argument callable returning (V, F) with the quick-mode defaults.
@@ -546,7 +683,8 @@ def procedural(name, **params):
     Parameters
     ----------
     name : str
-        One of ``PROCEDURAL``: "sphere", "ellipsoid", "torus", "plane", "bumpy-cube", "cylinder".
+        One of ``PROCEDURAL``: "sphere", "ellipsoid", "torus", "plane", "bumpy-cube", "cylinder",
+        "box", "capped-cylinder".
     **params
         Keyword arguments of the underlying builder (e.g. ``subdivisions=5``).
 
