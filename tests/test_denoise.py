@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from meshlap import denoise, metrics, noise, operators, shapes, solvers, topology
+from meshlap import denoise, metrics, noise, operators, shapes, smoothing, solvers, topology
 from meshlap.geometry import face_normals
 
 FILTERS = {"sun2007": denoise.sun2007, "bilateral_normal": denoise.bilateral_normal}
@@ -155,58 +155,6 @@ def test_sharp_edges_stay_closer_to_the_truth_than_with_implicit_smoothing(name,
 
 
 # --------------------------------------------------------------------------------------------
-# oracle search
-
-
-def test_oracle_finds_a_known_minimum_on_a_log_scale():
-    calls = []
-
-    def f(p):
-        calls.append(p)
-        return (np.log(p) - np.log(0.0123)) ** 2
-
-    r = denoise.oracle_search(f, 1e-5, 10.0, rtol=1e-3)
-    assert r.best == pytest.approx(0.0123, rel=2e-3)
-    assert r.evaluations == len(calls) == len(set(calls))  # no parameter evaluated twice
-    assert r.value == min(r.values) and "best 0.0123" in str(r)
-
-
-def test_oracle_on_integers_and_at_the_range_edge():
-    r = denoise.oracle_search(lambda k: (k - 37) ** 2, 1, 1000, integer=True)
-    assert r.best == 37 and all(isinstance(p, int) for p in r.parameters)
-    edge = denoise.oracle_search(lambda p: p, 1.0, 100.0)
-    assert edge.best == 1.0  # an edge answer: the range should grow
-
-
-def test_oracle_keeps_to_its_budget_and_is_deterministic():
-    def f(p):
-        return np.sin(5 * np.log(p)) + 0.1 * np.log(p) ** 2
-
-    a = denoise.oracle_search(f, 1e-3, 1e3, max_evaluations=12)
-    b = denoise.oracle_search(f, 1e-3, 1e3, max_evaluations=12)
-    assert a.evaluations <= 12 and a == b
-
-
-@pytest.mark.parametrize(
-    ("kwargs", "message"),
-    [
-        ({"lo": 0.0}, r"^lo, hi: need 0 < lo < hi"),
-        ({"lo": 5.0, "hi": 1.0}, r"^lo, hi: need 0 < lo < hi"),
-        ({"points": 2}, r"^points: must be an integer >= 3"),
-        ({"rtol": 0.0}, r"^rtol: must be a positive number"),
-        ({"max_evaluations": 3}, r"^max_evaluations: must be an integer >= points"),
-        ({"objective": lambda p: float("nan")}, r"^objective: returned nan at 1.0"),
-        ({"objective": lambda p: "x"}, r"^objective: returned 'x' at 1.0, not a number"),
-    ],
-)
-def test_oracle_bad_arguments_give_one_line(kwargs, message):
-    args = {"objective": lambda p: p, "lo": 1.0, "hi": 10.0, **kwargs}
-    with pytest.raises(ValueError, match=message) as info:
-        denoise.oracle_search(args.pop("objective"), args.pop("lo"), args.pop("hi"), **args)
-    assert "\n" not in str(info.value)
-
-
-# --------------------------------------------------------------------------------------------
 # bad parameters
 
 
@@ -233,3 +181,82 @@ def test_bad_parameters_give_one_line(sphere, call, message):
     with pytest.raises(ValueError, match=message) as info:
         call(V, F)
     assert "\n" not in str(info.value)
+
+
+# --------------------------------------------------------------------------------------------
+# the blind rule and denoise()
+
+
+@pytest.fixture(scope="module")
+def small_noisy_sphere():
+    V, F = shapes.sphere(subdivisions=3)
+    return V, F, noise.add_gaussian_noise(V, F, 0.004, seed=5)
+
+
+def test_noise_scale_reads_the_noise_and_the_clean_edge_length():
+    V, F = shapes.sphere(subdivisions=4)
+    h_clean = float(np.sqrt(shapes_h2(V, F)))
+    Vn = noise.add_gaussian_noise(V, F, 0.3, seed=1, relative_to="edge")
+    sigma, h = denoise.noise_scale(Vn, F)
+    assert sigma == pytest.approx(0.3 * h_clean, rel=0.05)
+    assert h == pytest.approx(h_clean, rel=0.05)  # the noise's 6σ² taken out of the noisy h̄²
+
+
+def shapes_h2(V, F):
+    from meshlap.geometry import vertex_mean_squared_edge_length
+
+    return vertex_mean_squared_edge_length(V, F).mean()
+
+
+@pytest.mark.parametrize("method", denoise.METHODS)
+def test_blind_denoising_of_a_noisy_sphere_improves_rms_and_normals(method, small_noisy_sphere):
+    V, F, Vn = small_noisy_sphere
+    params = denoise.blind_parameters(Vn, F, method)
+    assert all(type(v) in (int, float) for v in params.values()), params
+    out = denoise.denoise(Vn, F, method)
+    assert np.array_equal(out, denoise.denoise(Vn, F, method, **params))  # the same rule
+    assert metrics.vertex_rms(out, V) < metrics.vertex_rms(Vn, V)
+    before, after = metrics.normal_angle_error(Vn, V, F), metrics.normal_angle_error(out, V, F)
+    assert after.mean() < 0.8 * before.mean()
+
+
+def test_blind_strength_grows_with_the_noise():
+    V, F = shapes.ellipsoid(subdivisions=4)
+    low, high = (noise.add_gaussian_noise(V, F, x, seed=0, relative_to="edge")
+                 for x in (0.1, 0.5))
+    for method, key in (("implicit", "lam"), ("heat", "t"), ("sun2007", "normal_iterations")):
+        assert (denoise.blind_parameters(low, F, method)[key]
+                <= denoise.blind_parameters(high, F, method)[key]), method
+
+
+def test_given_parameters_override_the_blind_ones(small_noisy_sphere):
+    _, F, Vn = small_noisy_sphere
+    out = denoise.denoise(Vn, F, "implicit", lam=1e-3, iterations=2)
+    assert np.array_equal(out, smoothing.implicit(Vn, F, 1e-3, 2, update=False))
+    out = denoise.denoise(Vn, F, "sun2007", normal_iterations=3, threshold=0.5)
+    assert np.array_equal(out, denoise.sun2007(Vn, F, normal_iterations=3, threshold=0.5))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"method": "median"}, r"^method: 'median' is not one of"),
+        ({"method": "implicit", "threshold": 0.3}, r"^params: unknown parameter 'threshold' for"),
+        ({"method": "spectral", "k": 0}, r"^k: must be an integer in \[1, "),
+        ({"method": "spectral", "k": 2.5}, r"^k: must be an integer"),
+        ({"method": "heat", "t": -1.0, "k": 5}, r"^t: "),
+        ({"method": "implicit", "lam": -1.0, "iterations": 1}, r"^lam: "),
+        ({"method": "sun2007", "threshold": 2.0}, r"^threshold: must be in"),
+        ({"method": "spectral", "k": 5, "basis": (np.zeros(2), np.zeros((3, 2)), None)},
+         r"^basis: 2 eigenvectors of 3 vertices"),
+    ],
+)
+def test_denoise_bad_arguments_give_one_line(kwargs, message, small_noisy_sphere):
+    _, F, Vn = small_noisy_sphere
+    args = dict(kwargs)
+    method = args.pop("method")
+    with pytest.raises(ValueError, match=message) as info:
+        denoise.denoise(Vn, F, method, **args)
+    assert "\n" not in str(info.value)
+    with pytest.raises(ValueError, match="^method: "):
+        denoise.blind_parameters(Vn, F, "median")

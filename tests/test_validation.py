@@ -115,6 +115,7 @@ ARGUMENTS = {
     "lam": lambda V, F, tmp: 1e-4,
     "mu": lambda V, F, tmp: -0.53,
     "iterations": lambda V, F, tmp: 1,
+    "method": lambda V, F, tmp: "implicit",
     "V0": lambda V, F, tmp: V,
     "V1": lambda V, F, tmp: V.copy(),
     "Phi": lambda V, F, tmp: np.ones((len(V), 1)),

@@ -32,8 +32,10 @@ per unordered neighbour pair (in cache-sized blocks) and sums with the symmetric
 vertices. The loops are over iterations (and blocks of pairs), never over faces.
 
 Parameters chosen by numbers: :func:`oracle_search` minimises a metric against the known truth
-over one parameter on a log scale (the best any rule could do); the blind counterpart, which
-sees only the noisy mesh, is :func:`meshlap.noise.estimate_noise_sigma`.
+over one parameter on a log scale (the best any rule could do, :mod:`meshlap.oracle`); the
+blind counterpart, which sees only the noisy mesh, is :func:`blind_parameters` (from
+:func:`meshlap.noise.estimate_noise_sigma`), and :func:`denoise` applies any of the seven
+methods with it.
 """
 
 from __future__ import annotations
@@ -45,7 +47,12 @@ import numpy as np
 import scipy.sparse as sp
 
 from meshlap._arrays import safe_divide
-from meshlap.geometry import face_areas, face_normals
+from meshlap.geometry import face_areas, face_normals, vertex_mean_squared_edge_length
+from meshlap.noise import estimate_noise_sigma
+from meshlap.operators import mass_matrix
+from meshlap.oracle import OracleResult, oracle_search
+from meshlap.smoothing import explicit, implicit, stable_step, taubin
+from meshlap.spectral import eigenbasis, heat_response, project, spectral_filter
 from meshlap.validation import check_choice, check_count, check_faces, validate
 
 __all__ = [
@@ -58,6 +65,11 @@ __all__ = [
     "bilateral_normal",
     "OracleResult",
     "oracle_search",
+    "METHODS",
+    "BLIND_RULES",
+    "noise_scale",
+    "blind_parameters",
+    "denoise",
 ]
 
 RINGS = ("vertex", "edge")
@@ -513,144 +525,211 @@ def bilateral_normal(
     )  # fmt: skip
 
 
+
+
 # --------------------------------------------------------------------------------------------
-# choosing a parameter by the truth
+# the blind rule: parameters from the noisy mesh alone
+
+#: The methods :func:`denoise` applies, and the function behind each.
+METHODS = ("implicit", "explicit", "taubin", "spectral", "heat", "sun2007", "bilateral")
+
+#: Most eigenpairs the spectral methods compute (their cost grows like k²).
+K_MAX = 200
+
+#: ``(C, b)`` of each method's rule ``p = C · scale · x^b`` with ``x = σ̂ / h̄`` (see
+#: :func:`blind_parameters`). Calibrated by ``bench/calibrate_blind.py`` on procedural shapes
+#: only (ellipsoid, torus, bumpy cube at 2.5-4k vertices; isotropic noise σ/h̄ ∈ {0.15, 0.35,
+#: 0.7}, seed 0; not the sphere, on which every optimum runs off its range): the least-squares
+#: line of log(oracle p / scale) on log x, the oracle minimising the vertex RMS, the spectral
+#: methods on the clean mesh's basis. Never fitted on the meshes the report evaluates (bunny,
+#: armadillo, box, capped cylinder). The fits' spread (RMS residual, as a factor) at 9 points:
+#: implicit ×2.4 (b ≈ 2: the diffusion time ∝ σ̂², as a heat-kernel argument predicts),
+#: explicit ×1.6, Taubin ×3.8 (b < 0: at the stable step Taubin's pass band sits near the top
+#: of the spectrum, and beyond σ ≈ h̄/3 its best is one step), spectral ×2.0, heat ×1.2,
+#: Sun et al. ×4.3, bilateral ×3.2 (the filters' error is flat over a wide range of
+#: iterations, so their optimum wanders).
+BLIND_RULES = {
+    "implicit": (7.75, 1.91),
+    "explicit": (4.01, 1.67),
+    "taubin": (0.00321, -3.51),
+    "spectral": (0.0141, -0.452),
+    "heat": (1.11, 1.50),
+    "sun2007": (56.5, 1.39),
+    "bilateral": (178.0, 1.44),
+}
 
 
-@dataclass(frozen=True)
-class OracleResult:
-    """The outcome of :func:`oracle_search`.
+def noise_scale(V, F):
+    """``(σ̂, h̄)``: the blind noise level and an estimate of the clean mesh's edge length.
 
-    Attributes
-    ----------
-    best : float
-        The parameter with the smallest objective among those evaluated (an int for integer
-        searches).
-    value : float
-        The objective there.
-    parameters, values : tuple of float
-        Every evaluation, in order.
+    ``σ̂`` is :func:`meshlap.noise.estimate_noise_sigma`. The noisy mesh's mean squared edge
+    length is the clean one plus ``6σ²`` (each end of an edge moves by an independent
+    isotropic N(0, σ²I)), so ``h̄² = max(h̄²_noisy − 6σ̂², h̄²_noisy / 20)`` (the floor keeps a
+    scale once the noise swamps the sampling).
     """
-
-    best: float
-    value: float
-    parameters: tuple
-    values: tuple
-
-    @property
-    def evaluations(self):
-        return len(self.parameters)
-
-    def __str__(self):
-        return (
-            f"oracle: best {self.best:.4g} (objective {self.value:.4g}) after "
-            f"{self.evaluations} evaluations in [{min(self.parameters):.4g}, "
-            f"{max(self.parameters):.4g}]"
-        )
+    V, F = validate(V, F)
+    sigma = estimate_noise_sigma(V, F)
+    h2 = vertex_mean_squared_edge_length(V, F)
+    h2 = float(h2[h2 > 0].mean())
+    return sigma, math.sqrt(max(h2 - 6.0 * sigma**2, h2 / 20.0))
 
 
-_GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0  # 0.618...
+def _rule(method, scale, x):
+    c, b = BLIND_RULES[method]
+    return c * scale * max(x, 1e-3) ** b
 
 
-def oracle_search(objective, lo, hi, *, points=9, rtol=0.02, integer=False, max_evaluations=60):
-    """Minimise ``objective(p)`` over ``p`` in ``[lo, hi]`` on a log scale.
+def blind_parameters(V, F, method):
+    """Keyword arguments for ``method`` chosen from the noisy mesh alone (no truth).
 
-    "Oracle" because the objective is meant to measure the result against the truth (e.g.
-    ``lambda lam: metrics.vertex_rms(smooth(Vn, F, lam), V)``): the best any rule for choosing
-    ``p`` could do, to set a blind rule against.
+    Each rule sets the method's strength from the blind noise level relative to the sampling,
+    ``x = σ̂ / h̄`` (:func:`noise_scale`), as ``p = C · scale · x^b`` with ``(C, b)`` from
+    :data:`BLIND_RULES` (calibrated on procedural shapes only; see there):
 
-    The search first evaluates a geometric grid of ``points`` values from ``lo`` to ``hi``, then
-    refines around the best grid point by golden-section search on ``log p`` over the bracket
-    formed by its two grid neighbours, until the bracket's ratio is below ``1 + rtol``. The grid
-    makes it robust to a bumpy objective (the golden section alone assumes one minimum); the
-    best evaluated point is returned, so an edge of the range means the range should grow.
+    * "implicit": one step of :func:`meshlap.smoothing.implicit` (fixed operator, volume kept)
+      with ``lam`` = the diffusion time ``C h̄² x^b`` (a length²: ∝ σ̂² for b = 2).
+    * "explicit", "taubin": steps of half the stable step ``λ_s`` (:func:`~meshlap.smoothing.
+      stable_step` of the noisy mesh; Taubin's μ = −0.53 λ_s), as many as reach the diffusion
+      time ``C h̄² x^b`` (1 to 1000; Taubin 1 to 30, as its pass band slowly grows), with the
+      input's operator.
+    * "spectral": the first ``k = C n x^b`` eigenvectors (3 to :data:`K_MAX`, at most n) of
+      the noisy mesh (:func:`meshlap.spectral.project`).
+    * "heat": the heat kernel ``exp(−tλ)`` with ``t = C h̄² x^b``, on the eigenpairs with
+      ``tλ`` up to about 6 by Weyl's law (``k = 6 A / 4πt``, 10 to :data:`K_MAX`).
+    * "sun2007", "bilateral": ``C x^b`` normal iterations (1 to 100), the other parameters
+      the paper defaults of :func:`sun2007` and :func:`bilateral_normal`.
 
     Parameters
     ----------
-    objective : callable
-        ``objective(p) -> float``, finite. Called once per distinct parameter (cached), so it
-        may be expensive.
-    lo, hi : float
-        The range, ``0 < lo < hi``.
-    points : int
-        Grid points, >= 3.
-    rtol : float
-        Relative width of the final bracket, > 0.
-    integer : bool
-        Search integers (iterations, number of eigenvectors): every value is rounded, the grid's
-        duplicates are dropped, and once the bracket holds at most 8 integers they are all
-        evaluated (with one more on each side).
-    max_evaluations : int
-        Upper bound on the calls.
+    V : (n, 3) float array
+        The noisy vertices.
+    F : (m, 3) int array
+    method : str
+        One of :data:`METHODS`.
 
     Returns
     -------
-    OracleResult
+    dict
+        Keyword arguments of :func:`denoise` for ``method`` (plain floats and ints).
+    """
+    check_choice("method", method, METHODS)
+    V, F = validate(V, F)
+    sigma, h = noise_scale(V, F)
+    x = sigma / h
+    n = len(V)
+    if method == "implicit":
+        return {"lam": _rule(method, h * h, x), "iterations": 1}
+    if method in ("explicit", "taubin"):
+        lam = 0.5 * stable_step(V, F)
+        # Taubin's pass band gains up to 0.08 % a pair at these steps (the λ|μ ratio 1.06):
+        # 30 pairs inflate the shape by up to 2.4 %, so its count stops there
+        top = 1000 if method == "explicit" else 30
+        steps = int(np.clip(round(_rule(method, h * h, x) / lam), 1, top))
+        out = {"lam": lam, "iterations": steps}
+        return out if method == "explicit" else {**out, "mu": -0.53 / 0.5 * lam}
+    if method == "spectral":
+        return {"k": int(np.clip(round(_rule(method, n, x)), 3, min(K_MAX, n)))}
+    if method == "heat":
+        t = _rule(method, h * h, x)
+        area = float(face_areas(V, F).sum())
+        return {"t": t, "k": int(np.clip(math.ceil(6.0 * area / (4 * math.pi * t)), 10,
+                                         min(K_MAX, n)))}
+    return {"normal_iterations": int(np.clip(round(_rule(method, 1.0, x)), 1, 100))}
+
+
+#: The keys :func:`blind_parameters` returns for each method.
+_BLIND_KEYS = {
+    "implicit": ("lam", "iterations"),
+    "explicit": ("lam", "iterations"),
+    "taubin": ("lam", "mu", "iterations"),
+    "spectral": ("k",),
+    "heat": ("t", "k"),
+    "sun2007": ("normal_iterations",),
+    "bilateral": ("normal_iterations",),
+}
+
+
+def _spectral(V, F, k, response, basis, cache):
+    if isinstance(k, (bool, np.bool_)) or not isinstance(k, (int, np.integer)) or not (
+            1 <= k <= len(V)):
+        raise ValueError(f"k: must be an integer in [1, {len(V)}] (the vertex count), got {k!r}")
+    if basis is None:
+        lam, Phi = eigenbasis(V, F, k, cache=cache)
+        M = mass_matrix(V, F)
+    else:
+        lam, Phi, M = basis
+        if Phi.shape[0] != len(V) or Phi.shape[1] < k:
+            raise ValueError(f"basis: {Phi.shape[1]} eigenvectors of {Phi.shape[0]} vertices, "
+                             f"need {k} of {len(V)}")
+        lam, Phi = lam[:k], Phi[:, :k]
+    if response is None:
+        return project(V, Phi, M)
+    return spectral_filter(V, lam, Phi, M, response)
+
+
+def denoise(V, F, method, *, basis=None, cache=None, **params):
+    """Denoise with ``method``, the parameters not given taking their blind values.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        The noisy vertices (not modified).
+    F : (m, 3) int array
+    method : str
+        One of :data:`METHODS`: "implicit", "explicit", "taubin" (:mod:`meshlap.smoothing`, the
+        cotangent operator of the input), "spectral" (projection on the first ``k``
+        eigenvectors), "heat" (heat-kernel low-pass ``exp(−tλ)`` on ``k`` eigenpairs), "sun2007"
+        (:func:`sun2007`), "bilateral" (:func:`bilateral_normal`).
+    basis : (lam, Phi, M), optional
+        For "spectral" and "heat": eigenpairs (at least ``k``) and the mass matrix they are
+        orthonormal for, of a mesh with the same connectivity (e.g. computed once for many
+        noisy copies). Default: the noisy mesh's own, ``spectral.eigenbasis(V, F, k)``.
+    cache : path-like, optional
+        Folder for that eigenbasis (:func:`meshlap.spectral.eigenbasis`).
+    **params
+        The method's parameters (the keys :func:`blind_parameters` returns, and for the two
+        filters any option of theirs); missing keys take the blind values (computed each on
+        its own, so ``iterations`` does not follow a ``lam`` given alone).
+
+    Returns
+    -------
+    V_denoised : (n, 3) float64 array
 
     Raises
     ------
     ValueError
-        A bad range or option, or an objective value that is not a finite number (the message
-        names the parameter).
+        An unknown method or parameter (one line naming it), or a bad value.
 
     Examples
     --------
-    >>> r = oracle_search(lambda p: (np.log10(p) - 1.5) ** 2, 1.0, 1000.0)
-    >>> round(r.best, 1)
-    31.6
-    >>> oracle_search(lambda k: abs(k - 7), 1, 100, integer=True).best
-    7
+    >>> from meshlap import noise, shapes
+    >>> V, F = shapes.sphere(subdivisions=3)
+    >>> Vn = noise.add_gaussian_noise(V, F, 0.005, seed=0)
+    >>> P = denoise(Vn, F, "implicit")
+    >>> bool(np.sqrt(((P - V) ** 2).mean()) < np.sqrt(((Vn - V) ** 2).mean()))
+    True
     """
-    if not (np.isfinite(lo) and np.isfinite(hi) and 0 < lo < hi):
-        raise ValueError(f"lo, hi: need 0 < lo < hi, both finite, got {lo!r}, {hi!r}")
-    if int(points) != points or points < 3:
-        raise ValueError(f"points: must be an integer >= 3, got {points!r}")
-    if not (np.isfinite(rtol) and rtol > 0):
-        raise ValueError(f"rtol: must be a positive number, got {rtol!r}")
-    if int(max_evaluations) != max_evaluations or max_evaluations < points:
-        raise ValueError(f"max_evaluations: must be an integer >= points, got {max_evaluations!r}")
-    cache = {}
-
-    def f(p):
-        p = int(round(p)) if integer else float(p)
-        if p not in cache:
-            if len(cache) >= max_evaluations:
-                return np.inf
-            value = objective(p)
-            try:
-                value = float(value)
-            except (TypeError, ValueError):
-                raise ValueError(f"objective: returned {value!r} at {p!r}, not a number") from None
-            if not np.isfinite(value):
-                raise ValueError(f"objective: returned {value} at {p!r}, not a finite number")
-            cache[p] = value
-        return cache[p]
-
-    grid = np.geomspace(lo, hi, int(points))
-    values = [f(p) for p in grid]
-    i = int(np.argmin(values))
-    a, b = np.log(grid[max(i - 1, 0)]), np.log(grid[min(i + 1, len(grid) - 1)])
-    # Golden section on t = log p: keep two interior points, drop the worse end each step.
-    x1, x2 = b - _GOLDEN * (b - a), a + _GOLDEN * (b - a)
-    f1, f2 = f(math.exp(x1)), f(math.exp(x2))
-    while b - a > math.log1p(rtol) and len(cache) < max_evaluations:
-        if integer and math.exp(b) - math.exp(a) <= 8:
-            break  # few integers left: try them all (rounding makes the section unreliable)
-        if f1 <= f2:
-            b, x2, f2 = x2, x1, f1
-            x1 = b - _GOLDEN * (b - a)
-            f1 = f(math.exp(x1))
-        else:
-            a, x1, f1 = x1, x2, f2
-            x2 = a + _GOLDEN * (b - a)
-            f2 = f(math.exp(x2))
-    if integer:
-        for q in range(
-            max(math.floor(math.exp(a)) - 1, math.ceil(lo)),
-            min(math.ceil(math.exp(b)) + 1, math.floor(hi)) + 1,
-        ):
-            f(q)
-    best = min(cache, key=lambda p: (cache[p], p))
-    return OracleResult(
-        best=best, value=cache[best], parameters=tuple(cache), values=tuple(cache.values())
-    )
+    check_choice("method", method, METHODS)
+    V, F = validate(V, F)
+    filters = {"threshold": "sun2007", "sigma_s": "bilateral", "sigma_c": "bilateral"}
+    known = set(_BLIND_KEYS[method]) | (
+        {k for k, m in filters.items() if m == method} | {"vertex_iterations", "ring"}
+        if method in ("sun2007", "bilateral") else set())
+    unknown = sorted(set(params) - known)
+    if unknown:
+        raise ValueError(f"params: unknown parameter {unknown[0]!r} for {method}; known: "
+                         f"{', '.join(sorted(known))}")
+    missing = set(_BLIND_KEYS[method]) - set(params)
+    blind = blind_parameters(V, F, method) if missing else {}
+    p = {**blind, **params}
+    if method == "implicit":
+        return implicit(V, F, p["lam"], p["iterations"], update=False)
+    if method == "explicit":
+        return explicit(V, F, p["lam"], p["iterations"], update=False)
+    if method == "taubin":
+        return taubin(V, F, p["lam"], p["mu"], p["iterations"], update=False)
+    if method == "spectral":
+        return _spectral(V, F, p["k"], None, basis, cache)
+    if method == "heat":
+        return _spectral(V, F, p["k"], heat_response(p["t"]), basis, cache)
+    return (sun2007 if method == "sun2007" else bilateral_normal)(V, F, **p)
