@@ -40,6 +40,8 @@
 #include "sections/04_spectral.typ"
 #include "sections/05_explicit.typ"
 #include "sections/06_implicit.typ"
+#include "sections/07_denoising.typ"
+#include "sections/08_conclusion.typ"
 
 // Every figure is placed before the bibliography starts (a float still pending would otherwise
 // land on the page after its heading).

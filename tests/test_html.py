@@ -31,7 +31,7 @@ HTML = ROOT / OUT / "build" / "html"
 #: One page per section notebook; the first one's first mesh is the one the reader handles.
 PAGES = sorted(p.stem for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.py"))
 #: The sections that show their meshes interactively (a new section should join them).
-WITH_VIEWS = ["01_uniform", "02_fundamental_forms", "03_cotan"]
+WITH_VIEWS = ["01_uniform", "02_fundamental_forms", "03_cotan", "07_denoising"]
 NO_CHROMIUM = ("chromium not installed: `make system-deps` (as root) or "
                "`apt-get install chromium` runs the HTML edition's browser tests")
 

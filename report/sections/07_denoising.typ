@@ -1,0 +1,167 @@
+#import "../lib.typ": *
+#let R = results("07_denoising")
+#let D = R.display
+#let N = R.results
+#let T7 = json(figdir + "/07_denoising/timings.json").display
+#let L = N.labels
+#let methods = N.methods
+#let G = D.gaps
+#let H = D.headline
+// The rows of the results table for one mesh (display strings).
+#let rows-of(mesh) = D.table.filter(r => r.mesh == mesh)
+#let meshes = N.table.map(r => r.mesh).dedup()
+#let has(mesh) = meshes.contains(mesh)
+#let sharp-mesh = if has("box") { "box" } else { meshes.first() }
+#let hl(mesh) = H.meshes.find(h => h.mesh == mesh)
+
+= Denoising, measured <sec-denoise>
+
+The original added noise to the bunny, smoothed it implicitly with one $lambda$, and judged the
+results by eye. Here the clean mesh is the ground truth, vertex by vertex, so every judgement is a
+number; the feature-preserving filters it cited are run; and each method's parameter is chosen
+twice, once by an oracle that sees the truth and once by a rule that sees only the noisy mesh.
+
+== Noise, metrics and methods
+
+*Noise.* As in the original, every coordinate of every vertex gets an independent Gaussian
+displacement of standard deviation $sigma = alpha dot$ (bounding-box diagonal), for
+$alpha in {#D.alphas.join(", ")}$ and seeds #D.seeds.join(", ") (`noise.add_gaussian_noise`,
+seeded PCG64, so a noisy mesh is the same bytes on every run).
+
+*Metrics* (`meshlap.metrics`), each against the clean mesh $V^*$: the vertex RMS
+$sqrt(1/n sum_i norm(x_i - x_i^*)^2)$ over the bounding-box diagonal; the mean angle between
+corresponding face normals (degrees), also restricted to the faces next to a sharp edge of the
+clean mesh (dihedral angle above 30°, `metrics.sharp_faces`); the enclosed-volume ratio; and at
+$alpha = #D.grid_alpha$ the Hausdorff and Chamfer distances between the surfaces (area-uniform
+samples, exact point–triangle distances through a KD-tree). The vertex RMS has a floor no denoiser
+can pass: two thirds of isotropic noise lie in the tangent plane, where they move a vertex along
+the surface without changing its shape, so even a perfect surface keeps about
+$sqrt(2 slash 3) = #H.rms_floor$ of the noisy RMS. The normal error has no such floor.
+
+*Meshes.* #names(meshes.map(m => raw(m))). The box ($[-1, 1]^3$) and the capped cylinder are
+`shapes.box` and `shapes.capped_cylinder`: closed, with exact 90° creases, and triangulated
+irregularly (jittered grids, Delaunay caps) so that no filter is helped by a grid;
+#D.sharp_faces.at(sharp-mesh) of the #sharp-mesh's faces touch a crease.
+#if "armadillo" in N.levels [The armadillo, the largest mesh, is run at
+$alpha in {#D.levels.armadillo.join(", ")}$ only, to keep the section's cost down.]
+
+*Methods* (`denoise.denoise(V, F, method)`): implicit smoothing (@desbrun1999; one step, the
+input's operator, volume kept), explicit smoothing at half the stable step $lambda_s$ of the
+noisy mesh, Taubin's $lambda|mu$ @taubin1995 at the same step ($mu = -0.53 lambda_s$), the
+spectral cut-off (projection on the first $k$ eigenvectors) and the heat-kernel low-pass
+$e^(-t lambda)$ on the first #D.k_max eigenpairs at most, Sun et al.'s thresholded normal
+filtering @sun2007 and bilateral normal filtering @zheng2011, the last two followed by the same
+vertex update. The spectral methods use the clean mesh's eigenbasis (computed once per mesh; the
+noisy mesh's own costs an eigen-solve per noisy copy): an advantage the others do not get.
+
+*Choosing the parameter.* Each method has one strength parameter ($lambda$ for implicit, the
+iteration count for explicit, Taubin and the two filters, $k$, $t$). The _oracle_ minimises the
+vertex RMS against the truth on seed 0 (`denoise.oracle_search`: a geometric grid, then golden
+section on $log p$), and seeds 1–4 reuse its value. The _blind rule_
+(`denoise.blind_parameters`) sees only the noisy mesh: it estimates the noise $hat(sigma)$
+from the normal component of the umbrella residual and the clean edge length
+$macron(h)^2 = macron(h)^2_"noisy" - 6 hat(sigma)^2$, and sets each strength to
+$C dot "scale" dot (hat(sigma) slash macron(h))^b$ (scale $macron(h)^2$ for a diffusion time, the
+vertex count for $k$, 1 for iteration counts). $C$ and $b$ were fitted once, on procedural shapes
+that are not evaluated here (ellipsoid, torus, bumpy cube; `bench/calibrate_blind.py`): for
+implicit smoothing $b = #D.rules.implicit.at(1)$, close to 2 — the diffusion time grows as
+$hat(sigma)^2$, as a heat-kernel argument predicts.
+
+The #N.cells settings run through `meshlap.report.sweep` in processes, cached by setting, mesh
+checksum and code version, so that a rerun recomputes only what changed; the results are the same
+bytes with one worker or two.
+
+== Results
+
+@fig-denoise-alpha gives each metric against $alpha$ for every method, at its oracle setting (the
+band spans the five seeds) and its blind setting (dashed); the tables give the numbers.
+
+#nbfig("07_denoising", "metrics_vs_alpha.png",
+  [Vertex RMS (over the diagonal), mean normal error and normal error next to sharp edges against
+  the noise level, per mesh. Solid: oracle setting, mean of the seeds, band their range; dashed:
+  blind setting; dotted: the noisy input.], label: <fig-denoise-alpha>)
+
+#let cols = (auto, auto, auto) + methods.map(_ => auto)
+#figure(
+  tbl(cols,
+    ([mesh], [$alpha$], [noisy]) + methods.map(k => [#L.at(k)]),
+    ..D.table.map(r => (r.mesh, r.alpha, r.noisy.mean) + methods.map(k =>
+      if r.best == k { strong(r.at(k).oracle.mean) } else { r.at(k).oracle.mean })).flatten()),
+  caption: [Vertex RMS over the bounding-box diagonal at the oracle setting, mean of the seeds;
+  the best method of each row in bold.],
+) <tab-denoise-rms>
+
+#figure(
+  tbl(cols,
+    ([mesh], [$alpha$], [noisy]) + methods.map(k => [#L.at(k)]),
+    ..D.table.map(r => (r.mesh, r.alpha, r.noisy_normal.mean) + methods.map(k =>
+      r.at(k).normal.oracle.mean)).flatten()),
+  caption: [Mean normal error (degrees) at the oracle setting, mean of the seeds.],
+) <tab-denoise-normal>
+
+#let hs = hl(sharp-mesh)
+*Sharp features.* On the #sharp-mesh at $alpha = #hs.low.alpha$ the best filter (#hs.low.filter)
+leaves #hs.low.filter_sharp° of normal error next to the creases, implicit smoothing at its best
+$lambda$ #hs.low.implicit_sharp° (#hs.low.sharp_ratio times more); at $alpha = #hs.grid.alpha$ the
+numbers are #hs.grid.filter_sharp° and #hs.grid.implicit_sharp°. Laplacian smoothing rounds every
+crease, because a crease is curvature and the flow removes curvature; the filters average a normal
+only with neighbours on the same side. @fig-denoise-grid-box shows it.
+
+#nbfig("07_denoising", "grid_" + sharp-mesh + ".png",
+  [The #sharp-mesh at $alpha = #D.grid_alpha$ (seed 0): noisy, then each method at its oracle
+  setting; each title gives the vertex RMS over the diagonal and the mean normal error.],
+  width: 78%, label: <fig-denoise-grid-box>)
+
+#let smooth-mesh = if has("bunny") { "bunny" } else { meshes.last() }
+#let hb = hl(smooth-mesh)
+*Smooth shapes.* On the #smooth-mesh at $alpha = #hb.low.alpha$ the best method is #hb.low.best
+(vertex RMS #hb.low.best_rms, noisy #hb.low.noisy_rms), and the best Laplacian one
+(#hb.low.laplacian) is within a factor #hb.low.laplacian_over_best of it; at $alpha =
+#hb.high.alpha$ the best reaches #hb.high.best_over_noisy of the noisy RMS. @fig-denoise-grid-smooth
+shows $alpha = #D.grid_alpha$.
+
+#nbfig("07_denoising", "grid_" + smooth-mesh + ".png",
+  [The #smooth-mesh at $alpha = #D.grid_alpha$ (seed 0), noisy, then each method at its oracle
+  setting; titles: vertex RMS over the diagonal and mean normal error.], width: 78%,
+  label: <fig-denoise-grid-smooth>)
+
+*Oracle against blind.* @tab-denoise-gap gives, per method, how much larger the vertex RMS at the
+blind setting is than at the oracle's, over all meshes and levels: the median ratio and the worst
+case. Over all #N.table.len() rows and seven methods the median is #H.gap_median and the worst
+#H.gap_max; #H.within_5 of the cases are within 5 %. The vertex RMS is flat near its optimum, so
+the blind rule, a factor of two or three off in the parameter, loses little.
+
+#figure(
+  tbl((auto, auto, auto, auto),
+    ([method], [median ratio], [worst ratio], [worst at]),
+    ..methods.map(k => (L.at(k), G.at(k).median, G.at(k).max,
+      [#G.at(k).worst, $alpha = #G.at(k).worst_alpha$])).flatten()),
+  caption: [Vertex RMS at the blind setting over the RMS at the oracle setting (mean of the
+  seeds); 1 means the blind rule found the oracle's result.],
+) <tab-denoise-gap>
+
+#if N.original != none [
+  #let O = D.original
+  *The original's settings.* Its $lambda = 5 dot 10^(-6)$ is at most #H.original.lam_over_h2_max
+  $macron(h)^2$ on the noisy bunny: after 10 steps the vertex RMS changed by at most
+  #H.original.change_max of the noisy value at any $alpha$ — the "good results for small noise"
+  were the noisy mesh itself. Its spectral reconstruction at $alpha = 0.05$ gives a vertex RMS of
+  #O.spectral.map(r => [#r.own.rms at $k = #r.k$]).join(", ") in the noisy mesh's own basis
+  (#O.spectral.map(r => r.clean.rms).join(", ") in the clean one).
+]
+
+#if N.fandisk != none [
+  #let Fd = D.fandisk
+  *fandisk_ns* is already noisy and has no truth: @fig-denoise-fandisk shows each method with its
+  blind parameters. The mean dihedral angle (the smoothness measure of @sec-explicit) falls from
+  #Fd.input.dihedral_deg° to #Fd.implicit.dihedral_deg° with implicit smoothing,
+  #Fd.sun2007.dihedral_deg° with Sun et al. and #Fd.bilateral.dihedral_deg° with the bilateral
+  filter; only the filters keep its creases.
+
+  #nbfig("07_denoising", "grid_fandisk.png",
+    [fandisk_ns, the input and each method with its blind parameters (no truth; titles: mean
+    dihedral angle).], width: 78%, label: <fig-denoise-fandisk>)
+]
+
+*Cost.* The section's notebook ran in #T7.timings.wall s (the sweep #T7.timings.sweep s) on the
+project's 2-core machine, shared with other jobs.
