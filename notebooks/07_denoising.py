@@ -26,7 +26,8 @@ meshes = ["bunny", "procedural:box", "procedural:capped-cylinder", "armadillo"]
 quick_meshes = ["procedural:box", "procedural:capped-cylinder"]
 alphas = [0.001, 0.005, 0.01, 0.05, 0.1]
 quick_alphas = [0.002, 0.01]
-mesh_alphas = {"armadillo": [0.01]}  # one level on the 25k-vertex mesh (cost)
+mesh_alphas = {"armadillo": [0.01]}  # one level and one seed on the 25k-vertex mesh (cost)
+mesh_seeds = {"armadillo": [0]}
 seeds = [0, 1, 2, 3, 4]
 quick_seeds = [0, 1]
 methods = ["implicit", "explicit", "taubin", "spectral", "heat", "sun2007", "bilateral"]
@@ -57,6 +58,7 @@ import time
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter
 from meshlap import denoise, geometry, metrics, noise, operators, smoothing, spectral
 from meshlap.report import figures, results, sweep
 
@@ -90,9 +92,10 @@ for name, m in data.items():
 # %% [markdown]
 # ## The sweep
 # One cell of the sweep: noise a mesh (α, seed), denoise it with the blind parameters, and on
-# seed 0 also search the oracle's parameter (vertex RMS against the truth, log scale); seeds 1-4
-# reuse seed 0's oracle parameters. `meshlap.report.sweep` runs the cells in processes and
-# caches them under `build/`, so a rerun recomputes only what changed.
+# seed 0 also search the oracle's parameter (vertex RMS against the truth, log scale); the other
+# seeds reuse seed 0's oracle parameters (the blind rule is measured on seed 0).
+# `meshlap.report.sweep` runs the cells in processes and caches them under `build/`, so a rerun
+# recomputes only what changed.
 
 # %%
 STRENGTH = {  # the one parameter the oracle searches, and its range around the blind value
@@ -163,10 +166,23 @@ stage1 = sweep.run(cell, first, cache=sweep_dir, meshes=hashes, version=version,
                    workers=workers, desc="oracle, seed 0")
 oracle_params = {(s["mesh"], s["alpha"], s["method"]): r["oracle_params"]
                  for s, r in zip(first, stage1, strict=True)}
+
+
+def replicate(*, mesh, alpha, seed, method, given):
+    """Another seed at seed 0's oracle parameters (the blind rule is measured on seed 0)."""
+    m = data[mesh]
+    Vn = noise.add_gaussian_noise(m.V, m.F, alpha, seed=seed)
+    basis = bases[mesh] if method in ("spectral", "heat") else None
+    P = denoise.denoise(Vn, m.F, method, basis=basis, **given)
+    return {"noisy": measure(Vn, m), "oracle": measure(P, m), "oracle_params": given}
+
+
+seeds_of = {n: [s for s in seeds if s in mesh_seeds.get(short[n], seeds)] for n in data}
 rest = [{"mesh": n, "alpha": a, "seed": s, "method": k, "given": oracle_params[(n, a, k)]}
-        for n in data for a in levels[n] for k in methods for s in seeds[1:]]
-stage2 = sweep.run(cell, rest, cache=sweep_dir, meshes=hashes, version=version,
-                   workers=workers, desc="seeds 1-4")
+        for n in data for a in levels[n] for k in methods for s in seeds_of[n][1:]]
+version2 = "|".join([version, sweep.code_version(replicate)])
+stage2 = sweep.run(replicate, rest, cache=sweep_dir, meshes=hashes, version=version2,
+                   workers=workers, desc="other seeds")
 sweep_seconds = time.perf_counter() - t0
 cells = {(s["mesh"], s["alpha"], s["method"], s["seed"]): r
          for s, r in zip(first + rest, list(stage1) + list(stage2), strict=True)}
@@ -177,8 +193,8 @@ len(cells), stage1.computed + stage2.computed, round(sweep_seconds, 1)
 
 # %%
 def summary(name, alpha, method, which, key="rms"):
-    vals = [cells[(name, alpha, method, s)][which][key] for s in seeds
-            if key in cells[(name, alpha, method, s)][which]]
+    got = [cells[(name, alpha, method, s)].get(which, {}) for s in seeds_of[name]]
+    vals = [g[key] for g in got if key in g]
     return {"mean": float(np.mean(vals)), "lo": float(np.min(vals)), "hi": float(np.max(vals))}
 
 
@@ -201,17 +217,22 @@ for name in data:
         row["best"] = min(methods, key=lambda k, row=row: row[k]["oracle"]["mean"])
         row["best_blind"] = min(methods, key=lambda k, row=row: row[k]["blind"]["mean"])
         table.append(row)
-# blind against oracle: the ratio of the vertex RMS (mean over seeds), per method
+# blind against oracle: the ratio of their vertex RMS on seed 0, per method
+def gap(r, k):
+    c = cells[(next(n for n in data if short[n] == r["mesh"]), r["alpha"], k, seeds[0])]
+    return c["blind"]["rms"] / c["oracle"]["rms"]
+
+
 gaps = {}
 for k in methods:
-    ratio = [r[k]["blind"]["mean"] / r[k]["oracle"]["mean"] for r in table]
+    ratio = [gap(r, k) for r in table]
     gaps[k] = {"median": float(np.median(ratio)), "max": float(np.max(ratio)),
                "worst": table[int(np.argmax(ratio))]["mesh"],
                "worst_alpha": table[int(np.argmax(ratio))]["alpha"]}
 gaps
 
 # %% [markdown]
-# ## Each metric against α: oracle (solid, band = the five seeds' range) and blind (dashed)
+# ## Each metric against α: oracle (solid, band = the seeds' range) and blind (dashed, seed 0)
 
 # %%
 colors = dict(zip(methods, ["#1f77b4", "#7f7f7f", "#17becf", "#9467bd", "#e377c2",
@@ -240,6 +261,9 @@ for c, name in enumerate(data):
             ax.plot(xs, b, color=colors[k], lw=0.9, ls="--")
         ax.set_xscale("log")
         ax.set_yscale("log" if key == "rms" else "linear")
+        ax.set_xticks(xs if len(xs) <= 3 else [a for a in xs if np.log10(a) % 1 == 0] or xs)
+        ax.xaxis.set_minor_formatter(NullFormatter())
+        ax.yaxis.set_minor_formatter(NullFormatter())
         ax.tick_params(labelsize=7)
         if r == 0:
             ax.set_title(short[name], fontsize=8)
@@ -400,9 +424,9 @@ for name in data:
                            "sharp_ratio": r["implicit"]["sharp"]["oracle"]["mean"]
                            / r[f]["sharp"]["oracle"]["mean"]})
     headline["meshes"].append(h)
-allgaps = [r[k]["blind"]["mean"] / r[k]["oracle"]["mean"] for r in table for k in methods]
+allgaps = [gap(r, k) for r in table for k in methods]
 headline["gap_median"], headline["gap_max"] = float(np.median(allgaps)), float(np.max(allgaps))
-headline["within_5"] = float(np.mean(np.array(allgaps) <= 1.05))
+headline["within_5_percent"] = 100.0 * float(np.mean(np.array(allgaps) <= 1.05))
 headline["rms_floor"] = float(np.sqrt(2.0 / 3.0))  # the tangential share of isotropic noise
 if original is not None:
     imp = original["implicit"]
@@ -442,7 +466,7 @@ results.save(out_dir, {
     "fandisk": fandisk_rows, "alphas": alphas, "seeds": seeds, "methods": methods,
     "labels": labels, "rules": {k: list(v) for k, v in denoise.BLIND_RULES.items()},
     "k_max": denoise.K_MAX, "sharp_faces": {short[n]: int(s.sum()) for n, s in sharp.items()},
-    "cells": len(cells), "grid_alpha": grid_alpha,
+    "cells": len(cells), "grid_alpha": grid_alpha, "basis_k": basis_k,
 }, meshes=[m.record for m in data.values()], parameters=params)
 results.write_json(f"{out_dir}/timings.json", {
     "timings": {"wall": wall, "sweep": sweep_seconds},

@@ -51,10 +51,15 @@ EXPECTED = {
                     "equal_smoothing.png"],
         "keys": ["meshes_info", "variants", "boundary", "equal"],
     },
+    "07_denoising": {
+        "figures": ["metrics_vs_alpha.png", "grid_box.png", "grid_capped-cylinder.png"],
+        "keys": ["table", "gaps", "headline", "levels", "grid"],
+    },
 }
 SECTIONS = ["Introduction", "The uniform Laplacian", "Fundamental forms",
             "The cotangent Laplace–Beltrami operator", "Modal analysis",
-            "Explicit Laplacian smoothing", "Implicit Laplacian smoothing"]
+            "Explicit Laplacian smoothing", "Implicit Laplacian smoothing",
+            "Denoising, measured", "Conclusion"]
 
 pytestmark = pytest.mark.pipeline
 
@@ -172,6 +177,10 @@ def test_pdf_numbers_equal_the_results(build):
                d4["ringing"]["hard_overshoot"], d4["ringing"]["heat_overshoot"]]
     t4 = json.loads((fig / "04_spectral" / "timings.json").read_text())["display"]
     wanted += [t4["eigenbasis_s"], t4["eigenbasis_small_s"]]
+    d7 = json.loads((fig / "07_denoising" / "results.json").read_text())["display"]["headline"]
+    box = next(h for h in d7["meshes"] if h["mesh"] == "box")
+    wanted += [d7["gap_median"], d7["gap_max"], box["low"]["filter_sharp"],
+               box["low"]["implicit_sharp"], box["low"]["sharp_ratio"]]
     for value in wanted:
         assert _squash(value) in text, value
 

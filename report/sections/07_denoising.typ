@@ -42,14 +42,14 @@ $sqrt(2 slash 3) = #H.rms_floor$ of the noisy RMS. The normal error has no such 
 `shapes.box` and `shapes.capped_cylinder`: closed, with exact 90° creases, and triangulated
 irregularly (jittered grids, Delaunay caps) so that no filter is helped by a grid;
 #D.sharp_faces.at(sharp-mesh) of the #sharp-mesh's faces touch a crease.
-#if "armadillo" in N.levels [The armadillo, the largest mesh, is run at
-$alpha in {#D.levels.armadillo.join(", ")}$ only, to keep the section's cost down.]
+#if "armadillo" in N.levels [The armadillo, the largest mesh (25k vertices), is run at
+$alpha in {#D.levels.armadillo.join(", ")}$ on one seed only, to keep the section's cost down.]
 
 *Methods* (`denoise.denoise(V, F, method)`): implicit smoothing (@desbrun1999; one step, the
 input's operator, volume kept), explicit smoothing at half the stable step $lambda_s$ of the
 noisy mesh, Taubin's $lambda|mu$ @taubin1995 at the same step ($mu = -0.53 lambda_s$), the
-spectral cut-off (projection on the first $k$ eigenvectors) and the heat-kernel low-pass
-$e^(-t lambda)$ on the first #D.k_max eigenpairs at most, Sun et al.'s thresholded normal
+spectral cut-off (projection on the first $k <= #D.basis_k$ eigenvectors) and the heat-kernel low-pass
+$e^(-t lambda)$ on the first #D.basis_k eigenpairs, Sun et al.'s thresholded normal
 filtering @sun2007 and bilateral normal filtering @zheng2011, the last two followed by the same
 vertex update. The spectral methods use the clean mesh's eigenbasis (computed once per mesh; the
 noisy mesh's own costs an eigen-solve per noisy copy): an advantage the others do not get.
@@ -57,7 +57,7 @@ noisy mesh's own costs an eigen-solve per noisy copy): an advantage the others d
 *Choosing the parameter.* Each method has one strength parameter ($lambda$ for implicit, the
 iteration count for explicit, Taubin and the two filters, $k$, $t$). The _oracle_ minimises the
 vertex RMS against the truth on seed 0 (`denoise.oracle_search`: a geometric grid, then golden
-section on $log p$), and seeds 1–4 reuse its value. The _blind rule_
+section on $log p$), and the other seeds reuse its value; the blind rule is measured on seed 0. The _blind rule_
 (`denoise.blind_parameters`) sees only the noisy mesh: it estimates the noise $hat(sigma)$
 from the normal component of the umbrella residual and the clean edge length
 $macron(h)^2 = macron(h)^2_"noisy" - 6 hat(sigma)^2$, and sets each strength to
@@ -79,7 +79,7 @@ band spans the five seeds) and its blind setting (dashed); the tables give the n
 #nbfig("07_denoising", "metrics_vs_alpha.png",
   [Vertex RMS (over the diagonal), mean normal error and normal error next to sharp edges against
   the noise level, per mesh. Solid: oracle setting, mean of the seeds, band their range; dashed:
-  blind setting; dotted: the noisy input.], label: <fig-denoise-alpha>)
+  blind setting (seed 0); dotted: the noisy input.], label: <fig-denoise-alpha>)
 
 #let cols = (auto, auto, auto) + methods.map(_ => auto)
 #figure(
@@ -126,9 +126,9 @@ shows $alpha = #D.grid_alpha$.
   label: <fig-denoise-grid-smooth>)
 
 *Oracle against blind.* @tab-denoise-gap gives, per method, how much larger the vertex RMS at the
-blind setting is than at the oracle's, over all meshes and levels: the median ratio and the worst
+blind setting is than at the oracle's on seed 0, over all meshes and levels: the median ratio and the worst
 case. Over all #N.table.len() rows and seven methods the median is #H.gap_median and the worst
-#H.gap_max; #H.within_5 of the cases are within 5 %. The vertex RMS is flat near its optimum, so
+#H.gap_max; in #H.within_5_percent % of the cases the blind result is within 5 % of the oracle's. The vertex RMS is flat near its optimum, so
 the blind rule, a factor of two or three off in the parameter, loses little.
 
 #figure(
@@ -136,8 +136,8 @@ the blind rule, a factor of two or three off in the parameter, loses little.
     ([method], [median ratio], [worst ratio], [worst at]),
     ..methods.map(k => (L.at(k), G.at(k).median, G.at(k).max,
       [#G.at(k).worst, $alpha = #G.at(k).worst_alpha$])).flatten()),
-  caption: [Vertex RMS at the blind setting over the RMS at the oracle setting (mean of the
-  seeds); 1 means the blind rule found the oracle's result.],
+  caption: [Vertex RMS at the blind setting over the RMS at the oracle setting, on seed 0; 1
+  means the blind rule found the oracle's result.],
 ) <tab-denoise-gap>
 
 #if N.original != none [
@@ -163,5 +163,5 @@ the blind rule, a factor of two or three off in the parameter, loses little.
     dihedral angle).], width: 78%, label: <fig-denoise-fandisk>)
 ]
 
-*Cost.* The section's notebook ran in #T7.timings.wall s (the sweep #T7.timings.sweep s) on the
+*Cost.* The section's notebook ran in #T7.wall s (the sweep #T7.sweep s) on the
 project's 2-core machine, shared with other jobs.

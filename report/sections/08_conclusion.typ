@@ -56,6 +56,6 @@ to the wrong side (@sec-denoise).
   about #H.rms_floor of its noisy value, because two thirds of the noise slide vertices along the
   surface; the normal error and the surface distances measure the shape instead.
 
-*Cost.* Section 7's notebook took #T7.timings.wall s on the 2-core machine while other jobs shared
+*Cost.* Section 7's notebook took #T7.wall s on the 2-core machine while other jobs shared
 it; `make report` from clean for all seven sections was not timed in this session
 (`bench/walltimes.py` measures it).
