@@ -38,6 +38,7 @@ original_alpha = 0.05
 grid_alpha = 0.01  # the render grids' noise level
 quick_grid_alpha = 0.01
 sharp_angle = 30.0  # a clean edge sharper than this is a feature (box and cylinder edges: 90°)
+creased = ["box", "capped-cylinder"]  # the meshes whose sharp edges are features, not sampling
 fandisk = "smoothing/fandisk_ns"  # already noisy, no truth: by eye and by smoothness
 quick_fandisk = None
 # Notebook 04's armadillo basis (k = 1000) is read from its cache, sliced to K_MAX.
@@ -173,6 +174,9 @@ def replicate(*, mesh, alpha, seed, method, given):
     m = data[mesh]
     Vn = noise.add_gaussian_noise(m.V, m.F, alpha, seed=seed)
     basis = bases[mesh] if method in ("spectral", "heat") else None
+    if method in ("explicit", "taubin"):  # the step is this mesh's own: λ_s is per mesh
+        given = {**given, **{k: v for k, v in denoise.blind_parameters(Vn, m.F, method).items()
+                             if k != "iterations"}}
     P = denoise.denoise(Vn, m.F, method, basis=basis, **given)
     return {"noisy": measure(Vn, m), "oracle": measure(P, m), "oracle_params": given}
 
@@ -207,7 +211,7 @@ for name in data:
         for k in methods:
             row[k] = {w: summary(name, a, k, w) for w in ("oracle", "blind")}
             row[k]["normal"] = {w: summary(name, a, k, w, "normal") for w in ("oracle", "blind")}
-            if sharp[name].any():
+            if short[name] in creased:
                 row[k]["sharp"] = {w: summary(name, a, k, w, "normal_sharp")
                                    for w in ("oracle", "blind")}
             c0 = cells[(name, a, k, seeds[0])]
@@ -238,14 +242,14 @@ gaps
 colors = dict(zip(methods, ["#1f77b4", "#7f7f7f", "#17becf", "#9467bd", "#e377c2",
                             "#d62728", "#2ca02c"], strict=True))
 rows_plot = [("rms", "vertex RMS / diagonal"), ("normal", "mean normal error (°)")]
-if any(s.any() for s in sharp.values()):
+if any(short[n] in creased for n in data):
     rows_plot.append(("normal_sharp", "normal error at\nsharp edges (°)"))
 fig = Figure(figsize=(6.5, 1.75 * len(rows_plot) + 0.6))
 axes = fig.subplots(len(rows_plot), len(data), squeeze=False)
 for c, name in enumerate(data):
     for r, (key, ylabel) in enumerate(rows_plot):
         ax = axes[r, c]
-        if key == "normal_sharp" and not sharp[name].any():
+        if key == "normal_sharp" and short[name] not in creased:
             ax.axis("off")
             continue
         xs = levels[name]
@@ -269,7 +273,7 @@ for c, name in enumerate(data):
             ax.set_title(short[name], fontsize=8)
         if c == 0:
             ax.set_ylabel(ylabel, fontsize=7)
-        if r == len(rows_plot) - 1 or (key == "normal" and not sharp[name].any()):
+        if r == len(rows_plot) - 1 or (key == "normal" and short[name] not in creased):
             ax.set_xlabel("α", fontsize=7)
 handles, names_ = axes[0, 0].get_legend_handles_labels()
 fig.legend(handles, names_, loc="lower center", ncol=8, fontsize=7, frameon=False,
@@ -332,8 +336,9 @@ if bunny is not None:
         for i in original_iterations:
             P = smoothing.implicit(Vn, m.F, original_lam, i, preserve_volume=False)
             row[str(i)] = measure(P, m)
-        row["lam_over_h2"] = original_lam / denoise.noise_scale(Vn, m.F)[1] ** 2
         original["implicit"].append(row)
+    original["lam_over_h2"] = original_lam / float(
+        geometry.vertex_mean_squared_edge_length(m.V, m.F).mean())
     Vn = noise.add_gaussian_noise(m.V, m.F, original_alpha, seed=seeds[0])
     own_lam, own_Phi = spectral.eigenbasis(Vn, m.F, max(original_ks))
     own = (own_lam, own_Phi, operators.mass_matrix(Vn, m.F))
@@ -405,7 +410,7 @@ def row_of(name, a):
 headline = {"meshes": []}
 for name in data:
     lv = levels[name]
-    h = {"mesh": short[name], "smooth": not sharp[name].any()}
+    h = {"mesh": short[name], "smooth": short[name] not in creased}
     for tag, a in (("low", lv[0]), ("grid", grid_alpha), ("high", lv[-1])):
         r = row_of(name, a)
         lap = min(("implicit", "explicit", "taubin"), key=lambda k, r=r: r[k]["oracle"]["mean"])
@@ -416,8 +421,11 @@ for name in data:
                   "best_over_noisy": r[r["best"]]["oracle"]["mean"] / r["noisy"]["mean"],
                   "noisy_normal": r["noisy_normal"]["mean"],
                   "best_normal": min(r[k]["normal"]["oracle"]["mean"] for k in methods),
-                  "implicit_normal": r["implicit"]["normal"]["oracle"]["mean"]}
-        if sharp[name].any():
+                  "implicit_normal": r["implicit"]["normal"]["oracle"]["mean"],
+                  "filter_rms": min(r[k]["oracle"]["mean"] for k in ("sun2007", "bilateral")),
+                  "spectral_rms": min(r[k]["oracle"]["mean"] for k in ("spectral", "heat")),
+                  "taubin_over_noisy": r["taubin"]["oracle"]["mean"] / r["noisy"]["mean"]}
+        if short[name] in creased:
             f = min(("sun2007", "bilateral"), key=lambda k, r=r: r[k]["sharp"]["oracle"]["mean"])
             h[tag].update({"filter": labels[f], "filter_sharp": r[f]["sharp"]["oracle"]["mean"],
                            "implicit_sharp": r["implicit"]["sharp"]["oracle"]["mean"],
@@ -428,12 +436,23 @@ allgaps = [gap(r, k) for r in table for k in methods]
 headline["gap_median"], headline["gap_max"] = float(np.median(allgaps)), float(np.max(allgaps))
 headline["within_5_percent"] = 100.0 * float(np.mean(np.array(allgaps) <= 1.05))
 headline["rms_floor"] = float(np.sqrt(2.0 / 3.0))  # the tangential share of isotropic noise
+headline["taubin_min_over_noisy"] = min(r["taubin"]["oracle"]["mean"] / r["noisy"]["mean"]
+                                        for r in table)
+headline["spectral_low_over_noisy"] = max(
+    r["spectral"]["oracle"]["mean"] / r["noisy"]["mean"] for r in table if r["alpha"] == alphas[0])
+hi_rows = [r for r in table if r["alpha"] >= 0.05 and r["mesh"] in creased]
+if hi_rows:
+    headline["filters_high_sharp"] = min(r[k]["sharp"]["oracle"]["mean"] for r in hi_rows
+                                         for k in ("sun2007", "bilateral"))
+    headline["implicit_high_sharp"] = max(r["implicit"]["sharp"]["oracle"]["mean"]
+                                          for r in hi_rows)
 if original is not None:
-    imp = original["implicit"]
+    r0, last = original["implicit"][0], str(original_iterations[-1])
     headline["original"] = {
-        "lam_over_h2_max": max(r["lam_over_h2"] for r in imp),
-        "change_max": max(abs(1 - r[str(original_iterations[-1])]["rms"] / r["noisy"]["rms"])
-                          for r in imp)}
+        "lam_over_h2": original["lam_over_h2"], "alpha": r0["alpha"],
+        "rms_ratio": {str(i): r0[str(i)]["rms"] / r0["noisy"]["rms"] for i in original_iterations},
+        "normal": r0[last]["normal"], "noisy_normal": r0["noisy"]["normal"],
+        "volume": r0[last]["volume"]}
 headline
 
 # %% [markdown]
@@ -446,28 +465,46 @@ for name in data:
     for r in rows:
         # at every noise level some method at its oracle setting beats the noisy input
         assert r[r["best"]]["oracle"]["mean"] < r["noisy"]["mean"], (name, r["alpha"])
-    if sharp[name].any():
+    if short[name] in creased:
         # at the smallest α both filters keep the sharp edges closer than implicit smoothing
         r = rows[0]
         for k in ("sun2007", "bilateral"):
             assert r[k]["sharp"]["oracle"]["mean"] < r["implicit"]["sharp"]["oracle"]["mean"], k
+for r in table:  # Taubin at the stable step barely changes the noisy mesh at its best
+    assert r["taubin"]["oracle"]["mean"] > 0.9 * r["noisy"]["mean"], r["mesh"]
+for h in headline["meshes"]:  # at the largest α a spectral low-pass is the best method
+    assert h["high"]["best"] in (labels["spectral"], labels["heat"]), h
+# at the smallest α a cut-off within the basis loses more shape than it removes noise
+assert headline["spectral_low_over_noisy"] > 1.0
+for h in headline["meshes"]:  # on smooth shapes smoothing beats both filters at the grids' α
+    if h["smooth"]:
+        assert h["grid"]["laplacian_rms"] < h["grid"]["filter_rms"], h["mesh"]
+if "filters_high_sharp" in headline:  # at large noise the filters lose the creases too
+    assert headline["filters_high_sharp"] > headline["implicit_high_sharp"]
 for k in methods:  # the oracle is never beaten by the blind rule on the seed it was searched on
     for name in data:
         for a in levels[name]:
             c = cells[(name, a, k, seeds[0])]
             assert c["oracle"]["rms"] <= c["blind"]["rms"] * (1 + 1e-9), (name, a, k)
 if original is not None:
-    # the original's λ = 5e-6 is far below the bunny's h̄²: it barely changes the noisy mesh
-    assert all(r["lam_over_h2"] < 0.1 for r in original["implicit"])
+    # the original's λ for 10 steps over-smooths the bunny at the smallest noise: worse than the
+    # noisy input in vertex RMS and in normals, and shrunk
+    o = headline["original"]
+    assert o["rms_ratio"][str(original_iterations[-1])] > 1 and o["normal"] > o["noisy_normal"]
+    assert o["volume"] < 1
 
 # %%
 results.save(out_dir, {
     "table": table, "gaps": gaps, "headline": headline, "levels": {short[n]: v for n, v in levels.items()}, "grid": grid_rows, "original": original,
     "fandisk": fandisk_rows, "alphas": alphas, "seeds": seeds, "methods": methods,
     "labels": labels, "rules": {k: list(v) for k, v in denoise.BLIND_RULES.items()},
-    "k_max": denoise.K_MAX, "sharp_faces": {short[n]: int(s.sum()) for n, s in sharp.items()},
+    "k_max": denoise.K_MAX,
+    "sharp_faces": {short[n]: int(s.sum()) for n, s in sharp.items() if short[n] in creased},
     "cells": len(cells), "grid_alpha": grid_alpha, "basis_k": basis_k,
 }, meshes=[m.record for m in data.values()], parameters=params)
-results.write_json(f"{out_dir}/timings.json", {
-    "timings": {"wall": wall, "sweep": sweep_seconds},
-    "display": results.display({"wall": wall, "sweep": sweep_seconds})})
+# the sweep's cells as computed (read from beside the cached results when they were cached)
+cells_seconds = stage1.seconds + stage2.seconds
+timings = {"wall": wall, "sweep": sweep_seconds, "cells": cells_seconds,
+           "computed": stage1.computed + stage2.computed}
+results.write_json(f"{out_dir}/timings.json", {"timings": timings,
+                                               "display": results.display(timings)})

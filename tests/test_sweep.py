@@ -33,8 +33,8 @@ def test_one_and_two_workers_give_identical_json(tmp_path):
     two = sweep.run(smooth, SETTINGS, workers=2, cache=tmp_path / "b", progress=False)
     assert json.dumps(one) == json.dumps(two)
     assert one.computed == two.computed == len(SETTINGS)
-    files_a = {p.name: p.read_bytes() for p in (tmp_path / "a").iterdir()}
-    files_b = {p.name: p.read_bytes() for p in (tmp_path / "b").iterdir()}
+    files_a = {p.name: p.read_bytes() for p in (tmp_path / "a").glob("*.json")}
+    files_b = {p.name: p.read_bytes() for p in (tmp_path / "b").glob("*.json")}
     assert files_a == files_b and len(files_a) == len(SETTINGS)
     # in the order of the settings: the metric grows with the noise at equal λ and seed
     assert all(a["rms"] < b["rms"] for a, b in zip(one[:4], one[4:], strict=True))
@@ -47,6 +47,7 @@ def test_rerun_reads_the_cache_and_recomputes_only_what_changed(tmp_path):
     CALLS.clear()
     again = sweep.run(smooth, SETTINGS, workers=1, cache=tmp_path, progress=False)
     assert CALLS == [] and again == first and again.cached == len(SETTINGS)
+    assert again.seconds == first.seconds > 0  # the compute time is kept beside the results
     changed = [dict(s) for s in SETTINGS]
     changed[3]["lam"] = 3e-3
     third = sweep.run(smooth, changed, workers=1, cache=tmp_path, progress=False)

@@ -116,20 +116,38 @@ only with neighbours on the same side. @fig-denoise-grid-box shows it.
 #let hb = hl(smooth-mesh)
 *Smooth shapes.* On the #smooth-mesh at $alpha = #hb.low.alpha$ the best method is #hb.low.best
 (vertex RMS #hb.low.best_rms, noisy #hb.low.noisy_rms), and the best Laplacian one
-(#hb.low.laplacian) is within a factor #hb.low.laplacian_over_best of it; at $alpha =
-#hb.high.alpha$ the best reaches #hb.high.best_over_noisy of the noisy RMS. @fig-denoise-grid-smooth
-shows $alpha = #D.grid_alpha$.
+(#hb.low.laplacian) is within a factor #hb.low.laplacian_over_best of it. At $alpha =
+#hb.grid.alpha$ the filters reach #hb.grid.filter_rms against #hb.grid.laplacian_rms for
+#hb.grid.laplacian: without creases to keep, averaging normals only within a threshold leaves
+noise that smoothing removes. @fig-denoise-grid-smooth shows $alpha = #D.grid_alpha$.
 
 #nbfig("07_denoising", "grid_" + smooth-mesh + ".png",
   [The #smooth-mesh at $alpha = #D.grid_alpha$ (seed 0), noisy, then each method at its oracle
   setting; titles: vertex RMS over the diagonal and mean normal error.], width: 78%,
   label: <fig-denoise-grid-smooth>)
 
+*Large noise.* At the largest $alpha$ a spectral low-pass is the best method on every mesh (on
+the #smooth-mesh #hb.high.best, #hb.high.best_over_noisy of the noisy RMS), and no method
+restores the normals (mean error #hb.high.best_normal° at best, noisy #hb.high.noisy_normal°).
+#if "filters_high_sharp" in N.headline [The normal filters fail first: from $alpha = 0.05$ their
+normals next to the creases are #H.filters_high_sharp° off or worse, more than implicit
+smoothing's #H.implicit_high_sharp° — once the noise tilts faces by more than the threshold, the
+filters keep the noise as if it were a feature.]
+
+*Taubin and the spectral cut-off.* Taubin's $lambda|mu$ at half the stable step barely moves the
+noisy mesh: at its best its vertex RMS is #H.taubin_min_over_noisy of the noisy one or more. The
+noisy mesh's $lambda_s$ is set by its worst triangles, so its pass band
+$k_"pb" = 1 slash lambda + 1 slash mu approx 0.11 mu_max$ reaches deep into the noise and the few
+frequencies above it are damped per step by little. The cut-off has the opposite trouble at small
+noise: #D.basis_k eigenvectors cannot carry the shape's detail, and at $alpha = #D.alphas.at(0)$
+its result is up to #H.spectral_low_over_noisy times the noisy RMS.
+
 *Oracle against blind.* @tab-denoise-gap gives, per method, how much larger the vertex RMS at the
 blind setting is than at the oracle's on seed 0, over all meshes and levels: the median ratio and the worst
 case. Over all #N.table.len() rows and seven methods the median is #H.gap_median and the worst
 #H.gap_max; in #H.within_5_percent % of the cases the blind result is within 5 % of the oracle's. The vertex RMS is flat near its optimum, so
-the blind rule, a factor of two or three off in the parameter, loses little.
+a parameter well off the oracle's loses little; the worst cases lie at the ends of the noise
+range, beyond the noise levels the rule was calibrated on.
 
 #figure(
   tbl((auto, auto, auto, auto),
@@ -142,10 +160,14 @@ the blind rule, a factor of two or three off in the parameter, loses little.
 
 #if N.original != none [
   #let O = D.original
-  *The original's settings.* Its $lambda = 5 dot 10^(-6)$ is at most #H.original.lam_over_h2_max
-  $macron(h)^2$ on the noisy bunny: after 10 steps the vertex RMS changed by at most
-  #H.original.change_max of the noisy value at any $alpha$ — the "good results for small noise"
-  were the noisy mesh itself. Its spectral reconstruction at $alpha = 0.05$ gives a vertex RMS of
+  *The original's settings.* Its $lambda = 5 dot 10^(-6)$ is #H.original.lam_over_h2
+  $macron(h)^2$ on the bunny, and run as it ran it (operator refreshed, no volume kept) at
+  $alpha = #H.original.alpha$ it makes the vertex RMS #H.original.rms_ratio.at("1"),
+  #H.original.rms_ratio.at("3") and #H.original.rms_ratio.at("10") times the noisy one after 1, 3
+  and 10 steps; after 10 the mean normal error is #H.original.normal° (noisy
+  #H.original.noisy_normal°) and the volume #H.original.volume of the clean one. The "good results
+  for small noise" were a smoother, shrunken bunny. Its spectral reconstruction at $alpha = 0.05$
+  gives a vertex RMS of
   #O.spectral.map(r => [#r.own.rms at $k = #r.k$]).join(", ") in the noisy mesh's own basis
   (#O.spectral.map(r => r.clean.rms).join(", ") in the clean one).
 ]
@@ -156,12 +178,14 @@ the blind rule, a factor of two or three off in the parameter, loses little.
   blind parameters. The mean dihedral angle (the smoothness measure of @sec-explicit) falls from
   #Fd.input.dihedral_deg° to #Fd.implicit.dihedral_deg° with implicit smoothing,
   #Fd.sun2007.dihedral_deg° with Sun et al. and #Fd.bilateral.dihedral_deg° with the bilateral
-  filter; only the filters keep its creases.
+  filter; by eye, the filters keep its creases and smoothing rounds them.
 
   #nbfig("07_denoising", "grid_fandisk.png",
     [fandisk_ns, the input and each method with its blind parameters (no truth; titles: mean
     dihedral angle).], width: 78%, label: <fig-denoise-fandisk>)
 ]
 
-*Cost.* The section's notebook ran in #T7.wall s (the sweep #T7.sweep s) on the
-project's 2-core machine, shared with other jobs.
+*Cost.* The section's notebook ran in #T7.wall s on the project's 2-core machine, shared with
+other jobs; the sweep took #T7.sweep s of it, computing #T7.computed of its #N.cells settings
+(the rest were read from its cache). Computed one after the other, its settings take
+#T7.cells s in all, so a run from an empty cache with two workers needs about half of that.

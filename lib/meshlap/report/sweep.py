@@ -30,6 +30,7 @@ import json
 import multiprocessing
 import os
 import sys
+import time
 from pathlib import Path
 
 from meshlap._files import write_text
@@ -65,10 +66,13 @@ def code_version(fn):
 
 class SweepStats(list):
     """The results (a list, in the order of the settings), with ``computed`` and ``cached``
-    counts of the last :func:`run`."""
+    counts of the last :func:`run` and ``seconds``: the wall time the distinct results took to
+    compute, cached ones included (kept beside each result, in ``<key>.seconds``), so that a
+    run from the cache still reports what a cold run costs."""
 
     computed = 0
     cached = 0
+    seconds = 0.0
 
 
 def _dump(obj, what):
@@ -89,9 +93,10 @@ def _call(fn, setting):
     """``fn(**setting)`` on one thread, as the JSON text of its result."""
     from threadpoolctl import threadpool_limits
 
+    start = time.perf_counter()
     with threadpool_limits(limits=1):
         result = fn(**setting)
-    return _dump(result, f"fn: the result for {setting!r}")
+    return _dump(result, f"fn: the result for {setting!r}"), time.perf_counter() - start
 
 
 def _progress(total, enabled, desc):
@@ -160,22 +165,25 @@ def run(fn, settings, *, cache=None, meshes=None, version=None, workers=None, pr
     name = f"{getattr(fn, '__module__', '?')}.{getattr(fn, '__qualname__', repr(fn))}"
     keys = [_key(name, s, meshes, version) for s in settings]
     folder = Path(cache) if cache is not None else None
-    texts = {}
+    texts, seconds = {}, {}
     if folder is not None:
         for k in set(keys):
             f = folder / f"{k}.json"
             if f.is_file():
                 texts[k] = f.read_text(encoding="utf-8")
+                t = folder / f"{k}.seconds"
+                seconds[k] = float(t.read_text()) if t.is_file() else 0.0
     todo = {}
     for k, s in zip(keys, settings, strict=True):
         if k not in texts:
             todo.setdefault(k, s)
     bar = _progress(len(todo), progress, desc)
 
-    def store(k, text):
-        texts[k] = text
+    def store(k, done):
+        texts[k], seconds[k] = done
         if folder is not None:
-            write_text(folder / f"{k}.json", text)
+            write_text(folder / f"{k}.seconds", f"{done[1]!r}\n")
+            write_text(folder / f"{k}.json", done[0])  # last: its presence means complete
         bar.update(1)
 
     try:
@@ -193,4 +201,5 @@ def run(fn, settings, *, cache=None, meshes=None, version=None, workers=None, pr
         bar.close()
     out = SweepStats(json.loads(texts[k]) for k in keys)
     out.computed, out.cached = len(todo), len(set(keys)) - len(todo)
+    out.seconds = float(sum(seconds[k] for k in set(keys)))
     return out
