@@ -36,6 +36,7 @@ original_iterations = [1, 3, 10]
 original_ks = [5, 15, 30]  # its spectral reconstruction, at original_alpha
 original_alpha = 0.05
 grid_alpha = 0.01  # the render grids' noise level
+large_noise = 0.05  # from this α on, the text speaks of large noise
 quick_grid_alpha = 0.01
 sharp_angle = 30.0  # a clean edge sharper than this is a feature (box and cylinder edges: 90°)
 creased = ["box", "capped-cylinder"]  # the meshes whose sharp edges are features, not sampling
@@ -244,7 +245,8 @@ colors = dict(zip(methods, ["#1f77b4", "#7f7f7f", "#17becf", "#9467bd", "#e377c2
 rows_plot = [("rms", "vertex RMS / diagonal"), ("normal", "mean normal error (°)")]
 if any(short[n] in creased for n in data):
     rows_plot.append(("normal_sharp", "normal error at\nsharp edges (°)"))
-fig = Figure(figsize=(6.5, 1.75 * len(rows_plot) + 0.6))
+creased_first = next((short[n] for n in data if short[n] in creased), None)
+fig = Figure(figsize=(6.5, 1.3 * len(rows_plot) + 0.45))
 axes = fig.subplots(len(rows_plot), len(data), squeeze=False)
 for c, name in enumerate(data):
     for r, (key, ylabel) in enumerate(rows_plot):
@@ -271,14 +273,14 @@ for c, name in enumerate(data):
         ax.tick_params(labelsize=7)
         if r == 0:
             ax.set_title(short[name], fontsize=8)
-        if c == 0:
+        if c == 0 or (key == "normal_sharp" and short[name] == creased_first):
             ax.set_ylabel(ylabel, fontsize=7)
         if r == len(rows_plot) - 1 or (key == "normal" and short[name] not in creased):
             ax.set_xlabel("α", fontsize=7)
 handles, names_ = axes[0, 0].get_legend_handles_labels()
 fig.legend(handles, names_, loc="lower center", ncol=8, fontsize=7, frameon=False,
            handlelength=1.5, columnspacing=0.9)
-fig.subplots_adjust(left=0.1, right=0.99, top=0.94, bottom=0.16, wspace=0.35, hspace=0.3)
+fig.subplots_adjust(left=0.1, right=0.99, top=0.94, bottom=0.14, wspace=0.45, hspace=0.35)
 figures.save_figure(fig, f"{out_dir}/metrics_vs_alpha.png")
 figures.show_in_notebook(f"{out_dir}/metrics_vs_alpha.png")
 
@@ -322,7 +324,7 @@ for name in data:
 # ## The original's settings on the bunny
 # λ = 5e-6 for 1, 3 and 10 iterations at every α (the operator refreshed each step, as the
 # original ran it, without volume preservation), and spectral reconstruction at k = 5, 15, 30
-# at α = 0.05 in the noisy mesh's own basis (as the original computed it) and in the clean one.
+# at α = original_alpha in the noisy mesh's own basis (as the original computed it) and in the clean one.
 
 # %%
 original = None
@@ -440,7 +442,7 @@ headline["taubin_min_over_noisy"] = min(r["taubin"]["oracle"]["mean"] / r["noisy
                                         for r in table)
 headline["spectral_low_over_noisy"] = max(
     r["spectral"]["oracle"]["mean"] / r["noisy"]["mean"] for r in table if r["alpha"] == alphas[0])
-hi_rows = [r for r in table if r["alpha"] >= 0.05 and r["mesh"] in creased]
+hi_rows = [r for r in table if r["alpha"] >= large_noise and r["mesh"] in creased]
 if hi_rows:
     headline["filters_high_sharp"] = min(r[k]["sharp"]["oracle"]["mean"] for r in hi_rows
                                          for k in ("sun2007", "bilateral"))

@@ -31,7 +31,7 @@ seeded PCG64, so a noisy mesh is the same bytes on every run).
 *Metrics* (`meshlap.metrics`), each against the clean mesh $V^*$: the vertex RMS
 $sqrt(1/n sum_i norm(x_i - x_i^*)^2)$ over the bounding-box diagonal; the mean angle between
 corresponding face normals (degrees), also restricted to the faces next to a sharp edge of the
-clean mesh (dihedral angle above 30°, `metrics.sharp_faces`); the enclosed-volume ratio; and at
+clean mesh (dihedral angle above #R.parameters.sharp_angle°, `metrics.sharp_faces`); the enclosed-volume ratio; and at
 $alpha = #D.grid_alpha$ the Hausdorff and Chamfer distances between the surfaces (area-uniform
 samples, exact point–triangle distances through a KD-tree). The vertex RMS has a floor no denoiser
 can pass: two thirds of isotropic noise lie in the tangent plane, where they move a vertex along
@@ -82,6 +82,7 @@ band spans the five seeds) and its blind setting (dashed); the tables give the n
   blind setting (seed 0); dotted: the noisy input.], label: <fig-denoise-alpha>)
 
 #let cols = (auto, auto, auto) + methods.map(_ => auto)
+#show table: set text(size: 8pt)
 #figure(
   tbl(cols,
     ([mesh], [$alpha$], [noisy]) + methods.map(k => [#L.at(k)]),
@@ -110,7 +111,7 @@ only with neighbours on the same side. @fig-denoise-grid-box shows it.
 #nbfig("07_denoising", "grid_" + sharp-mesh + ".png",
   [The #sharp-mesh at $alpha = #D.grid_alpha$ (seed 0): noisy, then each method at its oracle
   setting; each title gives the vertex RMS over the diagonal and the mean normal error.],
-  width: 78%, label: <fig-denoise-grid-box>)
+  width: 82%, label: <fig-denoise-grid-box>)
 
 #let smooth-mesh = if has("bunny") { "bunny" } else { meshes.last() }
 #let hb = hl(smooth-mesh)
@@ -123,13 +124,13 @@ noise that smoothing removes. @fig-denoise-grid-smooth shows $alpha = #D.grid_al
 
 #nbfig("07_denoising", "grid_" + smooth-mesh + ".png",
   [The #smooth-mesh at $alpha = #D.grid_alpha$ (seed 0), noisy, then each method at its oracle
-  setting; titles: vertex RMS over the diagonal and mean normal error.], width: 78%,
+  setting; titles: vertex RMS over the diagonal and mean normal error.], width: 82%,
   label: <fig-denoise-grid-smooth>)
 
 *Large noise.* At the largest $alpha$ a spectral low-pass is the best method on every mesh (on
 the #smooth-mesh #hb.high.best, #hb.high.best_over_noisy of the noisy RMS), and no method
 restores the normals (mean error #hb.high.best_normal° at best, noisy #hb.high.noisy_normal°).
-#if "filters_high_sharp" in N.headline [The normal filters fail first: from $alpha = 0.05$ their
+#if "filters_high_sharp" in N.headline [The normal filters fail first: from $alpha = #R.parameters.large_noise$ their
 normals next to the creases are #H.filters_high_sharp° off or worse, more than implicit
 smoothing's #H.implicit_high_sharp° — once the noise tilts faces by more than the threshold, the
 filters keep the noise as if it were a feature.]
@@ -166,7 +167,7 @@ range, beyond the noise levels the rule was calibrated on.
   #H.original.rms_ratio.at("3") and #H.original.rms_ratio.at("10") times the noisy one after 1, 3
   and 10 steps; after 10 the mean normal error is #H.original.normal° (noisy
   #H.original.noisy_normal°) and the volume #H.original.volume of the clean one. The "good results
-  for small noise" were a smoother, shrunken bunny. Its spectral reconstruction at $alpha = 0.05$
+  for small noise" were a smoother, shrunken bunny. Its spectral reconstruction at $alpha = #R.parameters.original_alpha$
   gives a vertex RMS of
   #O.spectral.map(r => [#r.own.rms at $k = #r.k$]).join(", ") in the noisy mesh's own basis
   (#O.spectral.map(r => r.clean.rms).join(", ") in the clean one).
@@ -182,7 +183,7 @@ range, beyond the noise levels the rule was calibrated on.
 
   #nbfig("07_denoising", "grid_fandisk.png",
     [fandisk_ns, the input and each method with its blind parameters (no truth; titles: mean
-    dihedral angle).], width: 78%, label: <fig-denoise-fandisk>)
+    dihedral angle).], width: 82%, label: <fig-denoise-fandisk>)
 ]
 
 *Cost.* The section's notebook ran in #T7.wall s on the project's 2-core machine, shared with
