@@ -13,11 +13,13 @@
 # %% [markdown]
 # # 7 · Denoising, measured
 #
-# The original's experiment (isotropic Gaussian noise of σ = α · bounding-box diagonal on the
-# bunny, implicit smoothing with λ = 5e-6, spectral reconstruction at k = 5, 15, 30), with every
+# The original's experiment (isotropic Gaussian noise of $\sigma = \alpha \cdot d$, $d$ the
+# bounding-box diagonal, on the bunny, implicit smoothing with $\lambda = 5 \cdot 10^{-6}$,
+# spectral reconstruction at $k = 5, 15, 30$), with every
 # judgement made a number against the clean mesh: seven methods, four meshes with a known truth,
 # five noise levels and five seeds; each method's parameter chosen twice, by an oracle that sees
-# the truth and by the blind rule of `meshlap.denoise.blind_parameters`.
+# the truth and by the blind rule of `meshlap.denoise.blind_parameters`,
+# $p = C \cdot \mathrm{scale} \cdot (\hat\sigma / \bar h)^b$.
 
 # %% tags=["parameters"]
 quick = False
