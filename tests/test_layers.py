@@ -56,6 +56,7 @@ LAYERS = {
     "meshlap.report.colors": 10,
     "meshlap.report.gl": 10,
     "meshlap.report.experiments": 11,
+    "meshlap.report.sweep": 11,
     "meshlap.report.render": 11,
     "meshlap.report.figures": 12,
     "meshlap.report.pipeline": 12,
