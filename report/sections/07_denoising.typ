@@ -81,6 +81,21 @@ band spans the five seeds) and its blind setting (dashed); the tables give the n
   the noise level, per mesh. Solid: oracle setting, mean of the seeds, band their range; dashed:
   blind setting (seed 0); dotted: the noisy input.], label: <fig-denoise-alpha>)
 
+
+#let hs = hl(sharp-mesh)
+*Sharp features.* On the #sharp-mesh at $alpha = #hs.low.alpha$ the best filter (#hs.low.filter)
+leaves #hs.low.filter_sharp° of normal error next to the creases, implicit smoothing at its best
+$lambda$ #hs.low.implicit_sharp° (#hs.low.sharp_ratio times more); at $alpha = #hs.grid.alpha$ the
+numbers are #hs.grid.filter_sharp° and #hs.grid.implicit_sharp°. Laplacian smoothing rounds every
+crease, because a crease is curvature and the flow removes curvature; the filters average a normal
+only with neighbours on the same side. @fig-denoise-grid-box shows it.
+
+
+#nbfig("07_denoising", "grid_" + sharp-mesh + ".png",
+  [The #sharp-mesh at $alpha = #D.grid_alpha$ (seed 0): noisy, then each method at its oracle
+  setting; each title gives the vertex RMS over the diagonal and the mean normal error.],
+  width: 82%, label: <fig-denoise-grid-box>)
+
 #let cols = (auto, auto, auto) + methods.map(_ => auto)
 #show table: set text(size: 8pt)
 #figure(
@@ -99,19 +114,6 @@ band spans the five seeds) and its blind setting (dashed); the tables give the n
       r.at(k).normal.oracle.mean)).flatten()),
   caption: [Mean normal error (degrees) at the oracle setting, mean of the seeds.],
 ) <tab-denoise-normal>
-
-#let hs = hl(sharp-mesh)
-*Sharp features.* On the #sharp-mesh at $alpha = #hs.low.alpha$ the best filter (#hs.low.filter)
-leaves #hs.low.filter_sharp° of normal error next to the creases, implicit smoothing at its best
-$lambda$ #hs.low.implicit_sharp° (#hs.low.sharp_ratio times more); at $alpha = #hs.grid.alpha$ the
-numbers are #hs.grid.filter_sharp° and #hs.grid.implicit_sharp°. Laplacian smoothing rounds every
-crease, because a crease is curvature and the flow removes curvature; the filters average a normal
-only with neighbours on the same side. @fig-denoise-grid-box shows it.
-
-#nbfig("07_denoising", "grid_" + sharp-mesh + ".png",
-  [The #sharp-mesh at $alpha = #D.grid_alpha$ (seed 0): noisy, then each method at its oracle
-  setting; each title gives the vertex RMS over the diagonal and the mean normal error.],
-  width: 82%, label: <fig-denoise-grid-box>)
 
 #let smooth-mesh = if has("bunny") { "bunny" } else { meshes.last() }
 #let hb = hl(smooth-mesh)

@@ -48,10 +48,13 @@ creases too, keeping the noise as if it were a feature.
   the original noted in section 6.] #if N.original == none [This
   quick build has no bunny; the full report measures the original's $lambda$ on it.]
 - "As the noise increases the result is not very good": it stands, with numbers, for every method,
-  feature-preserving or not; at the largest noise a spectral low-pass does best.
+  feature-preserving or not; at the largest noise a spectral low-pass does best here, but in the
+  clean mesh's eigenbasis (section 7), an advantage no real denoiser has: this is an upper bound
+  on what spectral filtering can do, not evidence that it beats the others on a scan.
 - "The method based on spectrum analysis is not good at reconstructing the details": it stands at
-  small noise (a cut-off at #D.basis_k eigenvectors is worse than the noisy mesh there) and falls at
-  large noise, where the low-pass is the best of the seven.
+  small noise (a cut-off at #D.basis_k eigenvectors is worse than the noisy mesh there, even in the
+  clean mesh's basis); at large noise it is the best of the seven only with that borrowed basis,
+  so the original's verdict is not overturned by this study.
 - The binary search "by eye" for $lambda$ is replaced by an oracle against the truth and by a
   blind rule from the noisy mesh alone; the blind rule's vertex RMS is within
   #H.gap_median (median) and #H.gap_max (worst) of the oracle's.
