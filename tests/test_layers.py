@@ -46,6 +46,7 @@ LAYERS = {
     "meshlap.datasets": 5,
     "meshlap._coursework": 5,
     "meshlap.noise": 6,
+    "meshlap._progress": 0,
     "meshlap.slicing": 3,
     "meshlap.spectral": 6,
     "meshlap.smoothing": 6,

@@ -19,12 +19,13 @@ pencil from a mesh and checks the result.
 from __future__ import annotations
 
 import math
-import sys
 
 import numpy as np
 import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
+
+from meshlap import _progress
 
 __all__ = ["eigenpairs", "count_below", "weyl_scale", "BAND_SIZE"]
 
@@ -195,24 +196,6 @@ def _band_job(args):
     return _band(_SHARED["S"], _SHARED["M"], *args)
 
 
-def _progress(total, enabled):
-    if enabled is None:
-        enabled = sys.stderr.isatty() or _in_notebook()
-    if not enabled or total <= 1:
-        return None
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc="eigenbasis bands", unit="band", file=sys.stderr,
-                leave=False)
-
-
-def _in_notebook():
-    """True in a Jupyter kernel (where tqdm draws a bar though stderr is not a terminal)."""
-    shell = sys.modules.get("IPython")
-    ip = shell.get_ipython() if shell is not None and hasattr(shell, "get_ipython") else None
-    return ip is not None and getattr(ip, "kernel", None) is not None
-
-
 class _Pool:
     """``map`` over bands: in this process, or in worker processes sharing S and M."""
 
@@ -306,14 +289,12 @@ def _slicing(S, M, m, k, band_size, edges, progress, workers, tol):
             for i, s in enumerate(sigmas)]
     pool = _Pool(S, M, workers)
     try:
-        bar = _progress(len(jobs), progress)
-        bands = []
-        for band in pool.map(_band_job, jobs):
-            bands.append(band)
-            if bar is not None:
+        with _progress.bar(len(jobs), enabled=progress, desc="eigenbasis bands",
+                           unit="band") as bar:
+            bands = []
+            for band in pool.map(_band_job, jobs):
+                bands.append(band)
                 bar.update()
-        if bar is not None:
-            bar.close()
     finally:
         pool.close()
     if bands[0].count != 0:

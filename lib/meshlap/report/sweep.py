@@ -29,10 +29,10 @@ import inspect
 import json
 import multiprocessing
 import os
-import sys
 import time
 from pathlib import Path
 
+from meshlap import _progress
 from meshlap._files import write_text
 
 __all__ = ["code_version", "run", "SweepStats"]
@@ -97,15 +97,6 @@ def _call(fn, setting):
     with threadpool_limits(limits=1):
         result = fn(**setting)
     return _dump(result, f"fn: the result for {setting!r}"), time.perf_counter() - start
-
-
-def _progress(total, enabled, desc):
-    if enabled is None:
-        enabled = sys.stderr.isatty() or "ipykernel" in sys.modules
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc=desc, unit="run", file=sys.stderr, leave=False,
-                disable=not enabled or total == 0)
 
 
 def _cores():
@@ -177,7 +168,7 @@ def run(fn, settings, *, cache=None, meshes=None, version=None, workers=None, pr
     for k, s in zip(keys, settings, strict=True):
         if k not in texts:
             todo.setdefault(k, s)
-    bar = _progress(len(todo), progress, desc)
+    bar = _progress.bar(len(todo), enabled=progress, desc=desc, unit="run")
 
     def store(k, done):
         texts[k], seconds[k] = done
