@@ -98,14 +98,6 @@ def _ldl(A):
     return lu, int(np.count_nonzero(d < 0))
 
 
-def _count(S, M, x):
-    """Number of eigenvalues below ``x`` (raises if ``x`` is numerically one)."""
-    lu, count = _ldl(S - x * M)
-    if lu is None:
-        raise RuntimeError("inertia: a zero pivot (the shift is an eigenvalue)")
-    return count
-
-
 def _count_moving(S, M, x):
     """``(x', factor, count)`` at ``x`` nudged upward by a hair if ``x`` is an eigenvalue."""
     for i in range(8):
@@ -370,7 +362,10 @@ def _one_band(S, M, k, e0, scale, tol):
 
 def count_below(S, M, x):
     """Number of eigenvalues of ``S φ = λ M φ`` below ``x`` (raises RuntimeError on one)."""
-    return _count(S, M, float(x))
+    lu, count = _ldl(S - float(x) * M)
+    if lu is None:
+        raise RuntimeError("inertia: a zero pivot (the shift is an eigenvalue)")
+    return count
 
 
 def eigenpairs(S, M, k, *, tol=1e-10, band_size=BAND_SIZE, shifts=None, progress=None,
