@@ -84,15 +84,13 @@ def build():
     first, t_first = _make("report")
     assert first.returncode == 0, first.stdout[-3000:] + first.stderr[-3000:]
     again, t_again = _make("report")
-    bytes_a = _results_bytes()
-    _make("clean")
-    rebuilt, _ = _make("report")
-    assert rebuilt.returncode == 0, rebuilt.stdout[-3000:] + rebuilt.stderr[-3000:]
+    # A second build from clean is not repeated here: the hand-run tests below run every
+    # notebook again, independently, and compare its results.json byte for byte with this one.
     # The HTML edition of what was just built (tests/test_html.py reads it, after these tests).
     html, _ = _make("html")
     assert html.returncode == 0, html.stdout[-3000:] + html.stderr[-3000:]
     return {"first": first, "t_first": t_first, "again": again, "t_again": t_again,
-            "bytes_a": bytes_a, "bytes_b": _results_bytes()}
+            "bytes": _results_bytes()}
 
 
 def test_every_notebook_ran(build):
@@ -211,9 +209,8 @@ def test_second_run_does_nothing(build):
     assert "ran " not in again.stdout and "wrote " not in again.stdout, again.stdout
 
 
-def test_rebuild_from_clean_gives_identical_results(build):
-    assert build["bytes_a"].keys() == set(EXPECTED)
-    assert build["bytes_a"] == build["bytes_b"]
+def test_every_section_wrote_its_results(build):
+    assert build["bytes"].keys() == set(EXPECTED)
 
 
 def _run_pipeline(nb, figures, tmp_path):
