@@ -26,6 +26,7 @@ dependencies:
       - sympy==1.14.0
       - tqdm==4.70.1
       - threadpoolctl==3.8.0
+      - qdldl==0.1.9.post1
       - plotly==7.1.0
       - jupyter-server-mathjax==0.2.6
       - pytest==9.2.0

@@ -80,3 +80,27 @@ def test_an_eigenpair_a_band_dropped_is_noticed_and_recovered(monkeypatch):
     lam, Phi = _pairs(V, F, k)
     assert len(calls) > plain  # the loss was noticed and a band added
     _agrees_with_dense(V, F, lam, Phi, k)
+
+
+def test_refactored_shifts_count_like_fresh_factors_and_a_zero_diagonal_is_allowed():
+    """The LDLᵀ of S − yM keeps its symbolic analysis from shift to shift; each count must
+    equal a fresh factor's and the dense count, also where S has a zero on its diagonal (QDLDL
+    needs the diagonal in the pattern, which the pencil adds)."""
+    import scipy.sparse as sp
+    import scipy.sparse.linalg  # noqa: F401  (sp.linalg.norm)
+
+    V, F = shapes.bumpy_cube(subdivisions=2)
+    S, M = _pencil(V, F)
+    w = sla.eigh(S.toarray(), M.toarray(), eigvals_only=True)
+    shifts = [0.5 * (w[j] + w[j + 1]) for j in np.flatnonzero(np.diff(w) > 1e-6 * w[-1])[::7]]
+    for y in shifts:
+        lu, count = slicing._ldl(S, M, y)
+        assert count == slicing.count_below(S, M, y) == np.count_nonzero(w < y)
+        b = np.linspace(1.0, 2.0, S.shape[0])
+        x = lu.solve(b)
+        A = S - y * M
+        assert np.linalg.norm(A @ x - b) < 1e-10 * sp.linalg.norm(A) * np.linalg.norm(x)
+    slicing._SHIFTED.clear()
+    Z = sp.csc_matrix(np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 2.0]]))
+    I3 = sp.identity(3, format="csc")
+    assert [slicing.count_below(Z, I3, y) for y in (-1.5, -0.5, 1.5, 2.5)] == [0, 1, 2, 3]

@@ -318,7 +318,8 @@ def test_cross_band_repair_restores_m_orthogonality():
     bent[:, 6] += 1e-7 * Phi[:, 7]  # as two bands' vectors for close eigenvalues may be
     _, _, G = spectral._errors(S, None, m, lam, bent)
     assert np.abs(G).max() > 1e-8
-    lam2, Phi2 = spectral._orthogonalize_across(S, m, lam, bent, G, 1e-10)
+    lam2, Phi2, changed = spectral._orthogonalize_across(S, m, lam, bent, G, 1e-10)
+    assert changed.tolist() == [6, 7]
     res, orth, _ = spectral._errors(S, None, m, lam2, Phi2)
     assert orth < 1e-12 and res.max() < 1e-10
     np.testing.assert_allclose(np.sort(lam2), lam, rtol=1e-10, atol=1e-12)

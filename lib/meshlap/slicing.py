@@ -40,7 +40,7 @@ _POLISH = 0.1
 #: Krylov space size per wanted pair in each band's ARPACK call: 1.25 took a third of the
 #: time of the usual 2 for k = 200 on a 5k-vertex torus (fewer vectors to orthogonalise against
 #: outweigh more restarts), at the same residual.
-_NCV = 1.25
+_NCV = 2.0
 
 
 def weyl_scale(m):
@@ -72,37 +72,86 @@ class _Band:
         return self.sigma - self.radius
 
 
-def _ldl(A):
-    """A factor of the symmetric ``A`` for solving, and its number of negative eigenvalues.
+class _Factor:
+    """``LDLᵀ`` of one ``S − yM``, for one right-hand side or several (columns)."""
 
-    SuperLU in symmetric mode with a zero pivot threshold pivots on the diagonal only, so it
-    computes ``P A Pᵀ = L U`` with ``L`` unit lower triangular; for symmetric ``A`` that is
-    ``L D Lᵀ`` with ``D = diag(U)``, and ``A`` and ``D`` have the same inertia (Sylvester's
-    law). The row and column permutations are checked to be equal (a symmetric permutation);
-    otherwise the count would not be an inertia. The same factor serves the shift-invert
-    solves: one factorisation per shift for counting and solving (diagonal pivoting also keeps
-    the fill-in 40 % below SuperLU's default pivoting on armadillo: 1.42M against 2.42M
-    entries). ``(None, None)`` when a pivot is zero (the shift is an eigenvalue).
+    def __init__(self, solver):
+        self._s = solver
+
+    def solve(self, b):
+        if b.ndim == 1:
+            return self._s.solve(b)
+        return np.column_stack([self._s.solve(np.ascontiguousarray(c)) for c in b.T])
+
+
+class _Shifted:
+    """``LDLᵀ`` factors of ``S − yM`` for many shifts ``y``, by QDLDL (Stellato et al. 2020,
+    the factor of the OSQP solver): no pivoting, so ``L`` unit lower triangular and ``D``
+    diagonal with ``P (S − yM) Pᵀ = L D Lᵀ``, and by Sylvester's law of inertia ``D`` has as
+    many negative entries as ``S − yM`` has negative eigenvalues: the eigenvalues below ``y``.
+
+    Every shift has the pattern of ``S`` (``M`` is diagonal), so the ordering and elimination
+    tree are computed once and each new shift is only a numeric refactorisation (0.034 s
+    against 0.093 s for a fresh factor on armadillo). A new factor replaces the previous one:
+    the callers use one factor at a time. QDLDL solved 1.5–1.8 times faster than SuperLU with
+    diagonal pivoting (the same factorisation, used before: 2.2 against 3.4 ms a solve on
+    armadillo, similar fill, 0.68M entries in ``L``) at a similar accuracy (relative residual
+    ~1e-10 near the middle of the spectrum; :func:`_polish` refines what that leaves).
     """
-    lu = spla.splu(
-        sp.csc_matrix(A),
-        permc_spec="MMD_AT_PLUS_A",
-        diag_pivot_thresh=0.0,
-        options={"SymmetricMode": True},
-    )
-    if not np.array_equal(lu.perm_r, lu.perm_c):
-        raise RuntimeError("inertia: SuperLU pivoted off the diagonal; the count is not valid")
-    d = lu.U.diagonal()
-    if not np.all(np.isfinite(d)) or np.any(d == 0):
-        return None, None
-    return lu, int(np.count_nonzero(d < 0))
+
+    def __init__(self, S, M):
+        self.S, self.M = S, M
+        n = S.shape[0]
+        T = sp.triu(S, format="coo")
+        # QDLDL needs every diagonal entry in the pattern, even where S − yM has a zero there.
+        i = np.concatenate([T.row, np.arange(n)])
+        j = np.concatenate([T.col, np.arange(n)])
+        x = np.concatenate([T.data, np.zeros(n)])
+        self.T = sp.csc_matrix((x, (i, j)), shape=(n, n))
+        self.T.sort_indices()
+        cols = np.repeat(np.arange(n), np.diff(self.T.indptr))
+        self.diag = np.flatnonzero(self.T.indices == cols)
+        self.m = M.diagonal()[self.T.indices[self.diag]]
+        self.solver = None
+
+    def factor(self, y):
+        """``(factor, count)`` for ``S − yM``, or ``(None, None)`` on a zero pivot."""
+        import qdldl
+
+        A = self.T.copy()
+        A.data[self.diag] -= y * self.m
+        try:
+            if self.solver is None:
+                self.solver = qdldl.Solver(A, upper=True)
+            else:
+                self.solver.update(A, upper=True)
+        except RuntimeError:  # "not quasi-definite": a zero pivot
+            self.solver = None
+            return None, None
+        d = self.solver.factors()[1]
+        if not np.all(np.isfinite(d)) or np.any(d == 0):
+            self.solver = None
+            return None, None
+        return _Factor(self.solver), int(np.count_nonzero(d < 0))
+
+
+_SHIFTED = {}
+
+
+def _ldl(S, M, y):
+    """A factor of ``S − yM`` for solving, and the number of eigenvalues below ``y``; the
+    symbolic analysis is kept for the last pencil seen in this process (:class:`_Shifted`)."""
+    sh = _SHIFTED.get("pencil")
+    if sh is None or sh.S is not S or sh.M is not M:
+        sh = _SHIFTED["pencil"] = _Shifted(S, M)
+    return sh.factor(float(y))
 
 
 def _count_moving(S, M, x):
     """``(x', factor, count)`` at ``x`` nudged upward by a hair if ``x`` is an eigenvalue."""
     for i in range(8):
         y = x + abs(x) * 1e-9 * 10**i if i else x
-        lu, count = _ldl(S - y * M)
+        lu, count = _ldl(S, M, y)
         if lu is not None:
             return y, lu, count
     raise RuntimeError(f"no countable shift near {x}")
@@ -121,11 +170,18 @@ def _band(S, M, sigma, want, seed, scale, tol):
     n = S.shape[0]
     want = int(min(n - 2, max(want, 4)))
     v0 = np.random.default_rng(seed).standard_normal(n)
+    r = np.sqrt(M.diagonal())
     for _ in range(4):
         sigma, lu, count = _count_moving(S, M, sigma)
-        op = spla.LinearOperator(S.shape, matvec=lu.solve, dtype=np.float64)
-        lam, X = spla.eigsh(S, want, M, sigma=sigma, OPinv=op, v0=v0, tol=_ARPACK_TOL * tol,
-                            ncv=min(n - 1, max(int(_NCV * want) + 1, 20)))
+        # Shift-invert in standard form: with M diagonal, M^½ (S − σM)⁻¹ M^½ is symmetric and
+        # its eigenvalues θ give λ = σ + 1/θ, its orthonormal eigenvectors u give the
+        # M-orthonormal φ = M^-½ u. ARPACK then needs no products with M nor M-inner products
+        # (its generalized mode 3 asked for 2.5 M-products a solve).
+        op = spla.LinearOperator(S.shape, matvec=lambda u, lu=lu: r * lu.solve(r * u),
+                                 dtype=np.float64)
+        theta, U = spla.eigsh(op, want, which="LM", v0=v0, tol=_ARPACK_TOL * tol,
+                              ncv=min(n - 1, max(int(_NCV * want) + 1, 20)))
+        lam, X = sigma + 1.0 / theta, U / r[:, None]
         lam, X = _polish(S, M, sigma, lu, lam, X, scale, _POLISH * tol)
         tie = _tie(sigma, scale)
         if not np.any(np.abs(lam - sigma) <= tie):
@@ -145,7 +201,8 @@ def _polish(S, M, sigma, lu, lam, X, scale, limit):
     iterative refinement, then Rayleigh–Ritz. Returns all pairs ascending.
 
     The factor without pivoting that counts the shift (:func:`_ldl`) solves less accurately
-    than a pivoted one (relative residual 7e-11 against 1e-14 on armadillo at σ = 886), which
+    than a pivoted one (relative residual 7e-11 against 1e-14 on armadillo at σ = 886, measured
+    with SuperLU's unpivoted factor, the same factorisation as QDLDL's), which
     leaves a few of ARPACK's pairs at residuals up to 1e-10 (the 99th percentile was 7e-11 at
     k = 1000 on armadillo). One step ``Y = (S − σM)⁻¹ M X``, each solve refined once, then
     Rayleigh–Ritz on ``Y``, brings them to ~3e-13 (measured on a band of 55 there), for two
@@ -228,7 +285,7 @@ def _top(S, M, k, scale, at_least):
 
 def _want(density, below, above):
     """Window size for a band reaching ``below`` under and ``above`` over its shift."""
-    return int(math.ceil(1.2 * density * (below + above))) + 6
+    return int(math.ceil(1.1 * density * (below + above))) + 5
 
 
 def _split(a, b):
@@ -324,18 +381,24 @@ def _assemble(S, M, k, bands, top, c_top, density, scale, tol, seed):
                            seed, scale, tol))
     else:
         raise RuntimeError("spectrum slicing: the bands' values never matched their counts")
-    lams, Xs = [], []
     bounds = [bands[0].sigma, *cuts, top]
-    for band, lo, hi in zip(bands, bounds[:-1], bounds[1:], strict=True):
-        inside = (band.lam >= lo) & (band.lam < hi)
-        lams.append(band.lam[inside])
-        Xs.append(band.X[:, inside])
-    lam = np.concatenate(lams)
-    X = np.hstack(Xs)
+    inside = [(b.lam >= lo) & (b.lam < hi)
+              for b, lo, hi in zip(bands, bounds[:-1], bounds[1:], strict=True)]
+    lam = np.concatenate([b.lam[i] for b, i in zip(bands, inside, strict=True)])
     if lam.size != c_top:
         raise RuntimeError(f"spectrum slicing: {lam.size} eigenvalues found, {c_top} counted")
-    order = np.argsort(lam, kind="stable")[:k]
-    return lam[order], X[:, order]
+    order = np.argsort(lam, kind="stable")
+    slot = np.empty_like(order)
+    slot[order] = np.arange(order.size)
+    # One copy, straight into the sorted result.
+    X = np.empty((bands[0].X.shape[0], k))
+    start = 0
+    for b, i in zip(bands, inside, strict=True):
+        cols = slot[start : start + np.count_nonzero(i)]
+        keep = cols < k
+        X[:, cols[keep]] = b.X[:, np.flatnonzero(i)[keep]]
+        start += cols.size
+    return lam[order[:k]], X
 
 
 def _one_band(S, M, k, e0, scale, tol):
@@ -354,7 +417,7 @@ def _one_band(S, M, k, e0, scale, tol):
         return None
     j = int(np.argmax(np.diff(tail)))
     top = 0.5 * (tail[j] + tail[j + 1])
-    lu, counted = _ldl(S - top * M)
+    lu, counted = _ldl(S, M, top)
     if lu is None or counted != k + j or top > band.up:
         return None
     return band.lam[:k], band.X[:, :k]
@@ -362,7 +425,7 @@ def _one_band(S, M, k, e0, scale, tol):
 
 def count_below(S, M, x):
     """Number of eigenvalues of ``S φ = λ M φ`` below ``x`` (raises RuntimeError on one)."""
-    lu, count = _ldl(S - float(x) * M)
+    lu, count = _Shifted(S, M).factor(float(x))
     if lu is None:
         raise RuntimeError("inertia: a zero pivot (the shift is an eigenvalue)")
     return count
@@ -399,5 +462,8 @@ def eigenpairs(S, M, k, *, tol=1e-10, band_size=BAND_SIZE, shifts=None, progress
         Pairs from different bands are ``M``-orthogonal only up to the residuals over the gap;
         the caller checks (and repairs) ``XᵀMX = I``.
     """
-    return _slicing(S, M, M.diagonal(), k, int(band_size), shifts, progress,
-                    max(1, int(workers)), float(tol))
+    try:
+        return _slicing(S, M, M.diagonal(), k, int(band_size), shifts, progress,
+                        max(1, int(workers)), float(tol))
+    finally:
+        _SHIFTED.clear()

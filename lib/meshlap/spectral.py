@@ -123,13 +123,40 @@ def eigenvalue_count(V, F, x, *, mass="voronoi"):
 
 def _errors(S, M, m, lam, Phi):
     """Per-pair relative residuals and ``‖ΦᵀMΦ − I‖_max`` (see the module docstring)."""
-    MPhi = Phi * m[:, None]
-    R = S @ Phi - MPhi * lam
-    scale = np.maximum(np.abs(lam), slicing.weyl_scale(m))
-    res = np.linalg.norm(R, axis=0) / (np.linalg.norm(MPhi, axis=0) * scale)
-    G = Phi.T @ MPhi
+    res = _residuals(S, m, lam, Phi)
+    G = _gram(m, Phi)
     G[np.diag_indices_from(G)] -= 1.0
     return res, float(np.abs(G).max()) if G.size else 0.0, G
+
+
+def _residuals(S, m, lam, Phi, *, chunk=64):
+    """Relative residuals, a block of columns at a time: whole-matrix temporaries of
+    k = 1000 columns (200 MB each on armadillo) cost more in page faults than the arithmetic.
+    ``S`` is symmetric, so ``S.T`` of a CSC matrix is a CSR view, whose product with a block
+    of columns is the faster kernel."""
+    A = S.T if sp.isspmatrix_csc(S) else S
+    scale = np.maximum(np.abs(lam), slicing.weyl_scale(m))
+    out = np.empty(len(lam))
+    for a in range(0, len(lam), chunk):
+        X = Phi[:, a : a + chunk]
+        MX = X * m[:, None]
+        R = A @ X - MX * lam[a : a + chunk]
+        out[a : a + chunk] = np.linalg.norm(R, axis=0) / np.linalg.norm(MX, axis=0)
+    return out / scale
+
+
+def _gram(m, Phi, *, rows=4096):
+    """``ΦᵀMΦ`` by symmetric rank-k updates over blocks of rows: half the flops of a product,
+    no whole-matrix temporary."""
+    k = Phi.shape[1]
+    G = np.zeros((k, k), order="F")
+    if k == 0:
+        return G
+    r = np.sqrt(m)
+    for a in range(0, Phi.shape[0], rows):
+        Y = Phi[a : a + rows] * r[a : a + rows, None]  # C-order: Y.T is column-major
+        G = sla.blas.dsyrk(1.0, Y.T, c=G, beta=1.0, trans=0, overwrite_c=True)
+    return np.triu(G) + np.triu(G, 1).T
 
 
 def eigen_errors(V, F, lam, Phi, *, mass="voronoi"):
@@ -161,19 +188,29 @@ def _dense(S, m, k):
     return lam, U * r[:, None]
 
 
-def _orthogonalize_across(S, m, lam, Phi, G, tol):
-    """Rayleigh–Ritz on each run of consecutive pairs whose ``M``-inner products exceed tol."""
-    bad = np.abs(G) > 0.01 * tol
+def _orthogonalize_across(S, m, lam, Phi, G, tol, *, link=0.1, copy=True):
+    """Rayleigh–Ritz on each run of consecutive pairs whose ``M``-inner products exceed
+    ``link · tol``. Returns ``(lam, Phi, changed)``, ``changed`` the indices of the pairs redone.
+
+    Pairs from neighbouring bands with close eigenvalues have inner products of about
+    residual × λ / gap. Linking only those above ``tol / 10`` keeps the runs short (at most 27
+    pairs for k = 1000 on armadillo); linking down to ``tol / 100`` chained 993 of the 1000
+    pairs into one run, a Rayleigh–Ritz as costly as the whole check. ``copy=False`` changes
+    ``lam`` and ``Phi`` in place.
+    """
+    bad = np.abs(G) > link * tol
     np.fill_diagonal(bad, False)
+    changed = []
     if not bad.any():
-        return lam, Phi
+        return lam, Phi, np.array(changed, dtype=np.int64)
     i, j = np.nonzero(bad)
     # Runs of indices linked by a bad pair (eigenvalues are sorted: the links are local).
     lo = np.minimum(i, j)
     hi = np.maximum(i, j)
     reach = np.full(len(lam), -1)
     np.maximum.at(reach, lo, hi)
-    lam, Phi = lam.copy(), Phi.copy()
+    if copy:
+        lam, Phi = lam.copy(), Phi.copy()
     start, end = None, -1
     for a in range(len(lam)):  # over eigenpairs (k), not vertices
         if start is None and reach[a] > a:
@@ -186,18 +223,42 @@ def _orthogonalize_across(S, m, lam, Phi, G, tol):
             B = Y.T @ (Y * m[:, None])
             w, Z = sla.eigh((A + A.T) / 2, (B + B.T) / 2)
             lam[idx], Phi[:, idx] = w, Y @ Z
+            changed.append(idx)
             start = None
-    return lam, Phi
+    return lam, Phi, np.concatenate(changed)
+
+
+def _repair(S, M, m, lam, Phi, res, G, tol):
+    """Make ``Phi`` ``M``-orthonormal across bands (:func:`_orthogonalize_across`), sort, and
+    update the residuals and the Gram matrix for the pairs redone only. ``Phi`` is changed in
+    place."""
+    lam, res = lam.copy(), res.copy()
+    for link in (0.1, 0.01):
+        # In place: Phi is this call's own array (fresh from the solver).
+        lam, Phi, changed = _orthogonalize_across(S, m, lam, Phi, G, tol, link=link, copy=False)
+        if changed.size:
+            res[changed] = _residuals(S, m, lam[changed], Phi[:, changed])
+            col = Phi.T @ (Phi[:, changed] * m[:, None])
+            G[:, changed] = col
+            G[changed, :] = col.T
+            G[changed, changed] -= 1.0
+        if np.any(np.diff(lam) < 0):
+            order = np.argsort(lam, kind="stable")
+            lam, Phi, res, G = lam[order], Phi[:, order], res[order], G[np.ix_(order, order)]
+        orth = float(np.abs(G).max()) if G.size else 0.0
+        if orth <= tol:
+            break
+    return lam, Phi, res, orth
 
 
 def _fix_signs(Phi):
-    """Each column's largest-magnitude entry made positive (deterministic output)."""
-    if Phi.shape[1] == 0:
-        return Phi
-    i = np.argmax(np.abs(Phi), axis=0)
-    s = np.sign(Phi[i, np.arange(Phi.shape[1])])
-    s[s == 0] = 1.0
-    return Phi * s
+    """Each column's largest-magnitude entry made positive (deterministic output), in place."""
+    if Phi.shape[1] == 0 or Phi.shape[0] == 0:
+        return
+    # Column extremes, no |Phi| temporary (0.6 s for k = 1000 on armadillo). On a tie
+    # (max = −min, as symmetric meshes give) the column keeps its positive maximum.
+    hi, lo = Phi.max(axis=0), Phi.min(axis=0)
+    Phi *= np.where(-lo > hi, -1.0, 1.0)
 
 
 # --------------------------------------------------------------------------------------------
@@ -314,16 +375,13 @@ def eigenbasis(V, F, k, *, mass="voronoi", tol=1e-10, cache=None, method="auto",
                                       progress=progress, workers=workers)
     res, orth, G = _errors(S, M, m, lam, Phi)
     if orth > tol:
-        lam, Phi = _orthogonalize_across(S, m, lam, Phi, G, tol)
-        order = np.argsort(lam, kind="stable")
-        lam, Phi = lam[order], Phi[:, order]
-        res, orth, G = _errors(S, M, m, lam, Phi)
+        lam, Phi, res, orth = _repair(S, M, m, lam, Phi, res, G, tol)
     if res.max(initial=0.0) > tol or orth > tol:
         raise RuntimeError(
             f"eigenbasis: check failed, max relative residual {res.max():.2e}, "
             f"‖ΦᵀMΦ − I‖ {orth:.2e} (tol {tol:g})"
         )
-    Phi = _fix_signs(Phi)
+    _fix_signs(Phi)
     lam = np.ascontiguousarray(lam)
     Phi = np.ascontiguousarray(Phi)
     if path is not None:
