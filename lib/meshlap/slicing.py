@@ -327,15 +327,23 @@ def _slicing(S, M, m, k, band_size, edges, progress, workers, tol):
     density = c_top / top
     if edges is None:
         # A multiple of the workers, so that the last round of bands keeps every worker busy.
-        B = workers * max(1, round(c_top / (band_size * workers)))
-        h = top / (B - 0.5) if B > 1 else top
-        sigmas = [e0, *(j * h for j in range(1, B))]
+        # Equal bands: the first window is one-sided, [0, h] above σ_0 ≈ 0, the others
+        # [σ_j − h/2, σ_j + h/2] with σ_j = (j + ½)h, so each holds about h·density pairs
+        # (with σ_j = jh the first held half as many and the last 1.5 times: on two workers
+        # the wall time was the last band's, 8.0 s against 3.4 s, k = 100 on a 50k torus).
+        # Small k: at least three rounds of bands per worker, since a band's cost grows faster
+        # than its size (k = 100 on the 50k-vertex dragon: 2 bands of 68 pairs 4.4 s, 6 of 18
+        # 3.0 s); large k keeps band_size (k = 1000 on armadillo: 40 a band 15.0 s, 25 17.5 s).
+        size = min(band_size, max(12.0, c_top / (3 * workers)))
+        B = workers * max(1, round(c_top / (size * workers)))
+        h = top / B
+        sigmas = [e0, *((j + 0.5) * h for j in range(1, B))]
+        windows = [(0.0, h), *((0.5 * h, 0.5 * h) for _ in range(1, B))]
     else:
         sigmas = [e0, *forced]
-    gaps = np.diff(sigmas)
-    reach = [*(0.5 * gaps), top - sigmas[-1]]
-    jobs = [(s, _want(density, reach[i - 1] if i else 0.0, reach[i]), i, scale, tol)
-            for i, s in enumerate(sigmas)]
+        half = 0.5 * np.diff(sigmas)
+        windows = list(zip([0.0, *half], [*half, top - sigmas[-1]], strict=True))
+    jobs = [(s, _want(density, *windows[i]), i, scale, tol) for i, s in enumerate(sigmas)]
     pool = _Pool(S, M, workers)
     try:
         with _progress.bar(len(jobs), enabled=progress, desc="eigenbasis bands",
@@ -447,7 +455,7 @@ def eigenpairs(S, M, k, *, tol=1e-10, band_size=BAND_SIZE, shifts=None, progress
         The relative residual aimed at (ARPACK converges to ``1e-3 tol``; pairs left above
         ``tol / 10`` are refined once). The caller checks it.
     band_size : int
-        Target pairs per band.
+        Target pairs per band, at most (small ``k`` gets smaller bands, three per worker).
     shifts : sequence of float, optional
         Force the shifts above the first (a shift on an eigenvalue is moved beside it).
     progress : bool or None

@@ -305,7 +305,8 @@ def eigenbasis(V, F, k, *, mass="voronoi", tol=1e-10, cache=None, method="auto",
         "auto": dense for ``n <= 1500`` (or ``k > n/3`` and ``n <= 6000``), else slicing.
         "arpack" is one shift-invert ``eigsh`` call (σ slightly below 0), the reference.
     band_size : int
-        Target eigenpairs per band (slicing).
+        Target eigenpairs per band (slicing), at most: small ``k`` gets smaller bands, three per
+        worker.
     edges : sequence of float, optional
         Force the shifts above the first (in units of λ; each is counted and solved around),
         e.g. through a multiplet in a test; the top is still found by counting. A shift on an
