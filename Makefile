@@ -63,9 +63,22 @@ system-deps:
 	  echo "run as root: apt-get install -y $(SYSTEM_PACKAGES)"; \
 	fi
 
-report: $(PDF)
+# Two notebooks at a time (JOBS). 04 runs first and alone: it times its eigen-solves on both
+# cores. Then 07 (the sweep, on both cores) starts beside the light ones (one core each, mostly
+# rendering), which follow one another in the other slot. Order-only prerequisites: they order
+# the runs, never add one. From clean on the 2-core machine the notebooks took 396 s in a row;
+# README.md gives the time this way.
+JOBS   ?= 2
+FIRST  := $(filter $(FIGURES)/04_%/results.json,$(RESULTS))
+SECOND := $(filter $(FIGURES)/07_%/results.json,$(RESULTS))
+$(filter-out $(FIRST),$(RESULTS)): | $(FIRST)
+ORDERED := $(FIRST) $(SECOND) $(filter-out $(FIRST) $(SECOND),$(RESULTS))
 
-notebooks: $(RESULTS)
+report:
+	@$(MAKE) --no-print-directory -j$(JOBS) -Otarget $(PDF)
+
+notebooks:
+	@$(MAKE) --no-print-directory -j$(JOBS) -Otarget $(ORDERED)
 
 # One notebook -> figures/NN_name/ (swapped in only when every cell succeeded) and its HTML.
 $(FIGURES)/%/results.json: notebooks/%.py $(STAMP)
@@ -87,7 +100,7 @@ endif
 # PDF too); the failed PDF is renamed *.layout-failed.pdf, so the next make builds it again.
 # LAYOUT_STRICT=0 prints the breaks and keeps the PDF, for a draft.
 LAYOUT_STRICT ?= 1
-$(PDF): $(REPORTSRC) $(RESULTS) $(STAMP)
+$(PDF): $(ORDERED) $(REPORTSRC) $(STAMP)
 	@$(PY) -m meshlap pdf --figures $(FIGURES) --out $@
 	@$(PY) -m meshlap.report.layout $@ $(FIGURES) || \
 	  { echo "layout: the PDF breaks the rules above"; \

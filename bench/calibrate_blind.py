@@ -7,7 +7,7 @@ mesh) finds the best value of the method's one strength parameter; the rule
 ``p = C · scale · x̂^b`` (``x̂ = σ̂/h̄`` measured blind, ``scale`` as in ``blind_parameters``) is
 the least-squares line of ``log(p/scale)`` on ``log x̂``. Prints ``(C, b)`` and the spread
 (the RMS of the residual, as a factor), and writes ``bench/results/blind_calibration.json``.
-The spectral methods use the clean mesh's eigenbasis (as section 7 does).
+The spectral methods use the noisy mesh's own eigenbasis (as section 7 does).
 
     .venv/bin/python bench/calibrate_blind.py
 """
@@ -26,6 +26,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "lib"))
 
 from meshlap import denoise, metrics, noise, operators, shapes, smoothing, spectral  # noqa: E402
+from meshlap._files import write_text  # noqa: E402
 
 # Not the sphere: it is a fixed point of volume-preserving smoothing and lies in the span of
 # the first four eigenvectors, so every oracle on it runs to the end of its range.
@@ -36,23 +37,23 @@ LEVELS = [0.15, 0.35, 0.7]
 def _shape(name):
     """The oracle's best strength of every method at every level, on one shape."""
     V, F = shapes.procedural(name)
-    lam, Phi = spectral.eigenbasis(V, F, denoise.K_MAX)
-    basis = (lam, Phi, operators.mass_matrix(V, F))
     rows = {m: [] for m in denoise.METHODS}
     for x in LEVELS:
-        sigma, h, p = _level(V, F, basis, x)
+        sigma, h, p = _level(V, F, x)
         for m, v in p.items():
             rows[m].append((sigma / h, v))
         print(name, x, p, flush=True)
     return rows
 
 
-def _level(V, F, basis, x):
+def _level(V, F, x):
     """``(σ̂, h̄, {method: best strength / scale})`` at one noise level ``x = σ/h̄``."""
     n = len(V)
     search = {"points": 7, "rtol": 0.1, "max_evaluations": 14}
     Vn = noise.add_gaussian_noise(V, F, x, seed=0, relative_to="edge")
     sigma, h = denoise.noise_scale(Vn, F)
+    lam, Phi = spectral.eigenbasis(Vn, F, denoise.K_MAX)
+    basis = (lam, Phi, operators.mass_matrix(Vn, F))
 
     def rms(method, **p):
         return metrics.vertex_rms(denoise.denoise(Vn, F, method, basis=basis, **p), V)
@@ -93,8 +94,7 @@ def calibrate():
         fits[m] = {"C": float(math.exp(a)), "b": float(b), "spread": spread, "points": pts}
         print(f"{m:10s} C = {math.exp(a):.4g}  b = {b:.3f}  spread ×{spread:.2f}")
     out = ROOT / "bench" / "results" / "blind_calibration.json"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(json.dumps({"shapes": SHAPES, "levels": LEVELS, "fits": fits}, indent=1))
+    write_text(out, json.dumps({"shapes": SHAPES, "levels": LEVELS, "fits": fits}, indent=1))
 
 
 if __name__ == "__main__":

@@ -36,11 +36,18 @@ sphere_k = 26  # degrees 0 to 4 and the first of degree 5
 cutoff_k = 100  # the hard cut-off compared with the heat kernel
 quick_cutoff_k = 30
 workers = 2
-# The original's eigs(which='SM'): a time cap at its k, and a small k at which it finishes.
-sm_cap_s = 60.0
+# The original's eigs(which='SM'): a time cap at its k and at a small k (both unfinished on
+# armadillo, run side by side), and, on a smaller mesh where it does finish, at finish_ks.
+sm_cap_s = 60.0  # CPU seconds of the run at the original's k
 quick_sm_cap_s = 5.0
+sm_small_cap_s = 30.0  # and at the small k
+quick_sm_small_cap_s = 3.0
 sm_finish_k = 10
 quick_sm_finish_k = 5
+finish_mesh = "bunny"
+quick_finish_mesh = "procedural:bumpy-cube"
+finish_ks = [10, 100]
+quick_finish_ks = [5, 20]
 cache_dir = "../build/eigenbasis-cache"
 view_max_faces = 30_000  # the interactive views are decimated above this (display only)
 
@@ -50,7 +57,6 @@ from meshlap.report import experiments
 params = experiments.parameters(globals())
 
 # %%
-import multiprocessing as mp
 import os
 import time
 from pathlib import Path
@@ -63,7 +69,8 @@ from scipy.spatial import cKDTree
 
 if quick:
     mesh, k_max, recon_ks, cutoff_k = quick_mesh, quick_k_max, quick_recon_ks, quick_cutoff_k
-    sm_cap_s, sm_finish_k = quick_sm_cap_s, quick_sm_finish_k
+    sm_cap_s, sm_finish_k, sm_small_cap_s = quick_sm_cap_s, quick_sm_finish_k, quick_sm_small_cap_s
+    finish_mesh, finish_ks = quick_finish_mesh, quick_finish_ks
 (data,) = experiments.load_meshes([mesh])
 V, F = data.V, data.F
 C, M = operators.laplace_beltrami(V, F)
@@ -99,6 +106,31 @@ residual, orthogonality = spectral.eigen_errors(V, F, lam, Phi)
 checks = {"k": k_max, "vertices": len(V), "residual": residual, "orthogonality": orthogonality,
           "lambda_0": float(lam[0]), "phi0_spread": float(np.ptp(Phi[:, 0]) * np.sqrt(area))}
 checks
+
+# %% [markdown]
+# The original's `eigs(D, k, which='SM', ncv=2k+1)` on $D = M^{-1/2} C M^{-1/2}$ starts here,
+# at its $k$ and at a small $k$, each in a child process on one BLAS thread, stopped after a cap
+# on its own CPU time, so the cells below run beside it; the cost section reads the outcome.
+
+# %%
+import scipy.sparse as sp  # noqa: E402
+import scipy.sparse.linalg as spla  # noqa: E402
+
+
+def original_eigs(D, k):
+    spla.eigs(D, k=k, which="SM", ncv=2 * k + 1)
+
+
+def scaled(V, F):
+    C, M = operators.laplace_beltrami(V, F)
+    r = sp.diags(1.0 / np.sqrt(M.diagonal()))
+    return (r @ C @ r).tocsr()
+
+
+# The cap at the original's k is at least our own time, so "> cap" is a lower bound on the ratio.
+D_original = scaled(V, F)
+original_runs = [experiments.CappedRun(original_eigs, D_original, k_max, cap=max(sm_cap_s, t_ours)),
+                 experiments.CappedRun(original_eigs, D_original, sm_finish_k, cap=sm_small_cap_s)]
 
 # %% [markdown]
 # ## The spectrum against Weyl's law
@@ -343,44 +375,28 @@ ringing
 
 # %% [markdown]
 # ## The cost against the original's `eigs(which='SM')`
-# The original called `scipy.sparse.linalg.eigs(D, k, which='SM', ncv=2k+1)` on
-# $D = M^{-1/2} C M^{-1/2}$. Run here in a child process with a time cap, at the original's $k$
-# and at a small $k$; timings go to `timings.json` (machine-dependent), not `results.json`.
+# The two runs started above, then, on a smaller mesh where it does finish, the same call at
+# `finish_ks`. Their times are CPU seconds of one thread; `eigenbasis`'s are wall seconds with
+# `workers` processes. Timings go to `timings.json` (machine-dependent), not `results.json`.
 
 # %%
-import scipy.sparse as sp  # noqa: E402
-import scipy.sparse.linalg as spla  # noqa: E402
-
-
-def _original_eigs(D, k):
-    spla.eigs(D, k=k, which="SM", ncv=2 * k + 1)
-
-
-def timed_original(k, cap):
-    r = sp.diags(1.0 / np.sqrt(M.diagonal()))
-    D = (r @ C @ r).tocsr()
-    ctx = mp.get_context("fork")
-    p = ctx.Process(target=_original_eigs, args=(D, k))
-    t0 = time.perf_counter()
-    p.start()
-    p.join(cap)
-    elapsed = time.perf_counter() - t0
-    if p.is_alive():
-        p.terminate()
-        p.join()
-        return {"k": k, "seconds": None, "capped_at": cap}
-    return {"k": k, "seconds": elapsed, "capped_at": None}
-
-
-# The cap at the original's k is at least our own time, so "> cap" is a lower bound on the ratio.
-sm_big = timed_original(k_max, max(sm_cap_s, t_ours))
-sm_small = timed_original(sm_finish_k, sm_cap_s)
+sm_big, sm_small = (run.result() for run in original_runs)
+for run, k in ((sm_big, k_max), (sm_small, sm_finish_k)):
+    run["k"] = k
 t0 = time.perf_counter()
 spectral.eigenbasis(V, F, sm_finish_k, progress=False)
 t_ours_small = time.perf_counter() - t0
+(fdata,) = experiments.load_meshes([finish_mesh])
+finish = {"mesh": fdata.short_name, "vertices": len(fdata.V), "runs": []}
+D_finish = scaled(fdata.V, fdata.F)
+for k in finish_ks:
+    run = experiments.CappedRun(original_eigs, D_finish, k, cap=4 * sm_cap_s).result()
+    t0 = time.perf_counter()
+    spectral.eigenbasis(fdata.V, fdata.F, k, workers=workers, progress=False)
+    finish["runs"].append({"k": k, "sm": {**run, "k": k}, "eigenbasis_s": time.perf_counter() - t0})
 timings = {"vertices": len(V), "k": k_max, "eigenbasis_s": t_ours, "workers": workers,
            "sm_at_k": sm_big, "sm_small": sm_small, "small_k": sm_finish_k,
-           "eigenbasis_small_s": t_ours_small,
+           "eigenbasis_small_s": t_ours_small, "finish": finish,
            "cpu_load_1min": float(os.getloadavg()[0])}
 if sm_big["seconds"] is None:
     timings["ratio_at_k_lower_bound"] = sm_big["capped_at"] / t_ours

@@ -44,9 +44,7 @@ sharp_angle = 30.0  # a clean edge sharper than this is a feature (box and cylin
 creased = ["box", "capped-cylinder"]  # the meshes whose sharp edges are features, not sampling
 fandisk = "smoothing/fandisk_ns"  # already noisy, no truth: by eye and by smoothness
 quick_fandisk = None
-# Notebook 04's armadillo basis (k = 1000) is read from its cache, sliced to K_MAX.
-eigen_k = {"armadillo": 1000}
-basis_k = 120  # eigenpairs the spectral methods use (the blind k is clipped to it)
+basis_k = 120  # eigenpairs of each noisy mesh the spectral methods use (the blind k is clipped)
 quick_basis_k = 40
 workers = 2
 cache_dir = "../build/eigenbasis-cache"
@@ -77,20 +75,34 @@ labels = {"implicit": "implicit", "explicit": "explicit", "taubin": "Taubin",
 short = {name: m.short_name for name, m in data.items()}
 
 # %% [markdown]
-# ## The clean meshes' eigenbases and sharp faces
-# The spectral methods filter in the eigenbasis of the clean mesh (computed once per mesh and
-# cached; the armadillo's is section 4's): the noisy mesh's own basis would cost one eigen-solve
-# per noisy copy. One check below measures what that advantage is worth on the bunny.
+# ## The sharp faces, and each noisy mesh's own eigenbasis
+# The spectral methods filter in the eigenbasis of the mesh they are given, the noisy one, as a
+# user without the truth must (and as the original did): one eigen-solve per noisy copy
+# (mesh, α, seed), computed once in a sweep of its own and kept in the eigenbasis cache, where
+# the spectral and heat-kernel cells of that copy read it. The clean mesh's basis, which a
+# user does not have, is used only once below, to measure what it would be worth.
 
 # %%
-bases, sharp = {}, {}
-for name, m in data.items():
-    k = eigen_k.get(short[name], min(basis_k, len(m.V)))
-    lam, Phi = spectral.eigenbasis(m.V, m.F, k, cache=cache_dir)
-    kk = min(basis_k, k)
-    bases[name] = (lam[:kk].copy(), np.ascontiguousarray(Phi[:, :kk]),
-                   operators.mass_matrix(m.V, m.F))
-    sharp[name] = metrics.sharp_faces(m.V, m.F, sharp_angle)
+sharp = {name: metrics.sharp_faces(m.V, m.F, sharp_angle) for name, m in data.items()}
+
+
+def noisy_copy(mesh, alpha, seed):
+    return noise.add_gaussian_noise(data[mesh].V, data[mesh].F, alpha, seed=seed)
+
+
+def own_basis(mesh, alpha, seed, Vn=None):
+    """The noisy copy's first ``basis_k`` eigenpairs and its mass matrix (from the cache)."""
+    Vn = noisy_copy(mesh, alpha, seed) if Vn is None else Vn
+    F = data[mesh].F
+    lam, Phi = spectral.eigenbasis(Vn, F, min(basis_k, len(Vn)), cache=cache_dir)
+    return lam, Phi, operators.mass_matrix(Vn, F)
+
+
+def basis_cell(*, mesh, alpha, seed):
+    lam, Phi, _ = own_basis(mesh, alpha, seed)
+    return {"k": int(len(lam)), "lam_max": float(lam[-1])}
+
+
 {short[n]: (len(data[n].V), int(s.sum())) for n, s in sharp.items()}
 
 # %% [markdown]
@@ -126,8 +138,8 @@ def measure(P, m, Vn=None, *, distances=False):
 
 def cell(*, mesh, alpha, seed, method, given=None, search=False, distances=False):
     m = data[mesh]
-    Vn = noise.add_gaussian_noise(m.V, m.F, alpha, seed=seed)
-    basis = bases[mesh] if method in ("spectral", "heat") else None
+    Vn = noisy_copy(mesh, alpha, seed)
+    basis = own_basis(mesh, alpha, seed, Vn) if method in ("spectral", "heat") else None
 
     def run(p):
         return denoise.denoise(Vn, m.F, method, basis=basis, **p)
@@ -137,8 +149,7 @@ def cell(*, mesh, alpha, seed, method, given=None, search=False, distances=False
         blind["k"] = len(basis[0]) if method == "heat" else min(blind["k"], len(basis[0]))
     sigma, h = denoise.noise_scale(Vn, m.F)
     out = {"blind_params": blind, "sigma_hat": sigma / geometry.bounding_box_diagonal(m.V) / alpha,
-           "x_hat": sigma / h, "noisy": measure(Vn, m, distances=distances),
-           "blind": measure(run(blind), m)}
+           "x_hat": sigma / h, "noisy": measure(Vn, m), "blind": measure(run(blind), m)}
     if search:
         key, lo, hi, integer = STRENGTH[method]
         if not integer:
@@ -159,13 +170,23 @@ def cell(*, mesh, alpha, seed, method, given=None, search=False, distances=False
 
 hashes = {name: m.record["sha256"] for name, m in data.items()}
 # what a cell depends on besides its setting and mesh: the library, these functions, the ranges
-version = "|".join([sweep.code_version(cell), sweep.code_version(measure), repr(STRENGTH),
+version = "|".join([sweep.code_version(cell), sweep.code_version(measure),
+                    sweep.code_version(own_basis), sweep.code_version(noisy_copy), repr(STRENGTH),
                     repr(sharp_angle), repr(seeds[0]), repr(basis_k)])
-# Hausdorff and Chamfer (about a second each) only at the render grids' α
+# Hausdorff and Chamfer (about a second each) only at the render grids' α, of the oracle's
+# result (the grids' titles; the noisy mesh's are computed once there)
 levels = {n: [a for a in alphas if a in mesh_alphas.get(short[n], alphas)] for n in data}
+seeds_of = {n: [s for s in seeds if s in mesh_seeds.get(short[n], seeds)] for n in data}
+t0 = time.perf_counter()
+if {"spectral", "heat"} & set(methods):
+    copies = [{"mesh": n, "alpha": a, "seed": s} for n in data for a in levels[n]
+              for s in seeds_of[n]]
+    stage0 = sweep.run(basis_cell, copies, cache=sweep_dir, meshes=hashes,
+                       version="|".join([sweep.code_version(basis_cell),
+                                         sweep.code_version(own_basis), repr(basis_k)]),
+                       workers=workers, desc="noisy eigenbases")
 first = [{"mesh": n, "alpha": a, "seed": seeds[0], "method": k, "search": True,
           "distances": a == grid_alpha} for n in data for a in levels[n] for k in methods]
-t0 = time.perf_counter()
 stage1 = sweep.run(cell, first, cache=sweep_dir, meshes=hashes, version=version,
                    workers=workers, desc="oracle, seed 0")
 oracle_params = {(s["mesh"], s["alpha"], s["method"]): r["oracle_params"]
@@ -175,8 +196,8 @@ oracle_params = {(s["mesh"], s["alpha"], s["method"]): r["oracle_params"]
 def replicate(*, mesh, alpha, seed, method, given):
     """Another seed at seed 0's oracle parameters (the blind rule is measured on seed 0)."""
     m = data[mesh]
-    Vn = noise.add_gaussian_noise(m.V, m.F, alpha, seed=seed)
-    basis = bases[mesh] if method in ("spectral", "heat") else None
+    Vn = noisy_copy(mesh, alpha, seed)
+    basis = own_basis(mesh, alpha, seed, Vn) if method in ("spectral", "heat") else None
     if method in ("explicit", "taubin"):  # the step is this mesh's own: λ_s is per mesh
         given = {**given, **{k: v for k, v in denoise.blind_parameters(Vn, m.F, method).items()
                              if k != "iterations"}}
@@ -184,7 +205,6 @@ def replicate(*, mesh, alpha, seed, method, given):
     return {"noisy": measure(Vn, m), "oracle": measure(P, m), "oracle_params": given}
 
 
-seeds_of = {n: [s for s in seeds if s in mesh_seeds.get(short[n], seeds)] for n in data}
 rest = [{"mesh": n, "alpha": a, "seed": s, "method": k, "given": oracle_params[(n, a, k)]}
         for n in data for a in levels[n] for k in methods for s in seeds_of[n][1:]]
 version2 = "|".join([version, sweep.code_version(replicate)])
@@ -292,9 +312,9 @@ figures.show_in_notebook(f"{out_dir}/metrics_vs_alpha.png")
 # %%
 def denoised(name, alpha, method, which="oracle_params"):
     m = data[name]
-    Vn = noise.add_gaussian_noise(m.V, m.F, alpha, seed=seeds[0])
+    Vn = noisy_copy(name, alpha, seeds[0])
     p = cells[(name, alpha, method, seeds[0])][which]
-    basis = bases[name] if method in ("spectral", "heat") else None
+    basis = own_basis(name, alpha, seeds[0], Vn) if method in ("spectral", "heat") else None
     extra = {"k": len(basis[0])} if method == "heat" else {}
     return Vn, denoise.denoise(Vn, m.F, method, basis=basis, **{**p, **extra})
 
@@ -311,12 +331,16 @@ for name in data:
         out_rows[k] = e
         items.append(dict(V=P, F=m.F, view=views.get(short[name], "iso")))
         titles.append(f"{labels[k]}\nRMS {results.format_number(e['rms'])}, "
-                      f"{results.format_number(e['normal'])}°")
-    e = cells[(name, grid_alpha, methods[0], seeds[0])]["noisy"]
+                      f"{results.format_number(e['normal'])}°\n"
+                      f"Hd {results.format_number(e['hausdorff'])}")
+    e = dict(cells[(name, grid_alpha, methods[0], seeds[0])]["noisy"])
+    d = metrics.surface_distance(Vn, m.V, m.F, samples=20_000)
+    e["hausdorff"], e["chamfer"] = d.hausdorff, d.chamfer
     items.insert(0, dict(V=Vn, F=m.F, view=views.get(short[name], "iso")))
     titles.insert(0, f"noisy, α = {results.format_number(grid_alpha)}\n"
                      f"RMS {results.format_number(e['rms'])}, "
-                     f"{results.format_number(e['normal'])}°")
+                     f"{results.format_number(e['normal'])}°\n"
+                     f"Hd {results.format_number(e['hausdorff'])}")
     grid_rows[short[name]] = {"noisy": e, **out_rows}
     path = f"{out_dir}/grid_{short[name]}.png"
     figures.panel(items, ncols=4, titles=titles, size=(360, 360), fontsize=10, path=path)
@@ -344,12 +368,13 @@ if bunny is not None:
     original["lam_over_h2"] = original_lam / float(
         geometry.vertex_mean_squared_edge_length(m.V, m.F).mean())
     Vn = noise.add_gaussian_noise(m.V, m.F, original_alpha, seed=seeds[0])
-    own_lam, own_Phi = spectral.eigenbasis(Vn, m.F, max(original_ks))
-    own = (own_lam, own_Phi, operators.mass_matrix(Vn, m.F))
+    own = own_basis(bunny, original_alpha, seeds[0], Vn)
+    c_lam, c_Phi = spectral.eigenbasis(m.V, m.F, max(original_ks), cache=cache_dir)
+    clean = (c_lam, c_Phi, operators.mass_matrix(m.V, m.F))
     for k in original_ks:
         original["spectral"].append({
             "k": k, "own": measure(denoise.denoise(Vn, m.F, "spectral", k=k, basis=own), m),
-            "clean": measure(denoise.denoise(Vn, m.F, "spectral", k=k, basis=bases[bunny]), m)})
+            "clean": measure(denoise.denoise(Vn, m.F, "spectral", k=k, basis=clean), m)})
 original
 
 # %% [markdown]
@@ -444,6 +469,9 @@ headline["taubin_min_over_noisy"] = min(r["taubin"]["oracle"]["mean"] / r["noisy
                                         for r in table)
 headline["spectral_low_over_noisy"] = max(
     r["spectral"]["oracle"]["mean"] / r["noisy"]["mean"] for r in table if r["alpha"] == alphas[0])
+big = [r for r in table if r["alpha"] >= large_noise]
+headline["large_noise_meshes"] = list(dict.fromkeys(r["mesh"] for r in big))
+headline["large_noise_spectral_best"] = all(r["best"] in ("spectral", "heat") for r in big)
 hi_rows = [r for r in table if r["alpha"] >= large_noise and r["mesh"] in creased]
 if hi_rows:
     headline["filters_high_sharp"] = min(r[k]["sharp"]["oracle"]["mean"] for r in hi_rows
@@ -476,8 +504,8 @@ for name in data:
             assert r[k]["sharp"]["oracle"]["mean"] < r["implicit"]["sharp"]["oracle"]["mean"], k
 for r in table:  # Taubin at the stable step barely changes the noisy mesh at its best
     assert r["taubin"]["oracle"]["mean"] > 0.9 * r["noisy"]["mean"], r["mesh"]
-for h in headline["meshes"]:  # at the largest α a spectral low-pass is the best method
-    assert h["high"]["best"] in (labels["spectral"], labels["heat"]), h
+# at every α >= large_noise a spectral low-pass in the noisy mesh's own eigenbasis is the best
+assert not big or headline["large_noise_spectral_best"], [(r["mesh"], r["alpha"], r["best"]) for r in big]
 # at the smallest α a cut-off within the basis loses more shape than it removes noise
 assert headline["spectral_low_over_noisy"] > 1.0
 for h in headline["meshes"]:  # on smooth shapes smoothing beats both filters at the grids' α
@@ -505,10 +533,12 @@ results.save(out_dir, {
     "k_max": denoise.K_MAX,
     "sharp_faces": {short[n]: int(s.sum()) for n, s in sharp.items() if short[n] in creased},
     "cells": len(cells), "grid_alpha": grid_alpha, "basis_k": basis_k,
+    "noisy_bases": len(copies) if {"spectral", "heat"} & set(methods) else 0,
 }, meshes=[m.record for m in data.values()], parameters=params)
 # the sweep's cells as computed (read from beside the cached results when they were cached)
-cells_seconds = stage1.seconds + stage2.seconds
+stages = [stage1, stage2] + ([stage0] if {"spectral", "heat"} & set(methods) else [])
+cells_seconds = sum(st.seconds for st in stages)
 timings = {"wall": wall, "sweep": sweep_seconds, "cells": cells_seconds,
-           "computed": stage1.computed + stage2.computed}
+           "computed": sum(st.computed for st in stages)}
 results.write_json(f"{out_dir}/timings.json", {"timings": timings,
                                                "display": results.display(timings)})

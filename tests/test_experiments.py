@@ -7,6 +7,7 @@ import pytest
 from meshlap import datasets, shapes
 from meshlap.errors import MeshError
 from meshlap.report import results
+from meshlap.report import experiments
 from meshlap.report.experiments import NamedMesh, best_of, load_meshes, parameters
 
 # ------------------------------------------------------------------------------------------------
@@ -82,3 +83,18 @@ def test_with_noise_is_seeded_and_recorded():
     assert np.array_equal(a[0].V, b[0].V) and not np.array_equal(a[0].V, clean[0].V)
     assert a[0].record["noise_sigma_over_h"] == 0.2
     assert a[0].record["sha256"] != clean[0].record["sha256"]
+
+
+def test_capped_run_stops_a_run_at_its_cpu_cap_and_times_one_that_finishes():
+    import os
+
+    def spin():
+        while True:
+            pass
+
+    run = experiments.CappedRun(spin, cap=0.3)
+    out = run.result()
+    assert out == {"seconds": None, "capped_at": 0.3}
+    assert not os.path.exists(f"/proc/{run.pid}")  # killed and reaped
+    done = experiments.CappedRun(sum, range(1000), cap=30.0).result()
+    assert done["capped_at"] is None and 0.0 <= done["seconds"] < 30.0

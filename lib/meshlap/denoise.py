@@ -551,21 +551,22 @@ K_MAX = 200
 #: only (ellipsoid, torus, bumpy cube at 2.5-4k vertices; isotropic noise σ/h̄ ∈ {0.15, 0.35,
 #: 0.7}, seed 0; not the sphere, on which every optimum runs off its range): the least-squares
 #: line of log(oracle p / scale) on log x, the oracle minimising the vertex RMS, the spectral
-#: methods on the clean mesh's basis. Never fitted on the meshes the report evaluates (bunny,
-#: armadillo, box, capped cylinder). The fits' spread (RMS residual, as a factor) at 9 points:
-#: implicit ×2.4 (b ≈ 2: the diffusion time ∝ σ̂², as a heat-kernel argument predicts),
-#: explicit ×1.6, Taubin ×3.8 (b < 0: at the stable step Taubin's pass band sits near the top
-#: of the spectrum, and beyond σ ≈ h̄/3 its best is one step), spectral ×2.0, heat ×1.2,
-#: Sun et al. ×4.3, bilateral ×3.2 (the filters' error is flat over a wide range of
-#: iterations, so their optimum wanders).
+#: methods in the noisy mesh's own eigenbasis, the filters at their default 30 vertex
+#: iterations. Never fitted on the meshes the report evaluates (bunny, armadillo, box, capped
+#: cylinder). The fits' spread (RMS residual, as a factor) at 9 points: implicit ×2.4 (b ≈ 2:
+#: the diffusion time ∝ σ̂², as a heat-kernel argument predicts), explicit ×1.6, Taubin ×3.8
+#: (b < 0: at the stable step Taubin's pass band sits near the top of the spectrum, and beyond
+#: σ ≈ h̄/3 its best is one step), spectral ×1.7 (b ≈ 0: the best k is a fixed share of n, often
+#: at K_MAX), heat ×1.2, Sun et al. ×4.3, bilateral ×3.5 (the filters' error is flat over a
+#: wide range of iterations, so their optimum wanders).
 BLIND_RULES = {
     "implicit": (7.75, 1.91),
     "explicit": (4.01, 1.67),
     "taubin": (0.00321, -3.51),
-    "spectral": (0.0141, -0.452),
-    "heat": (1.11, 1.50),
+    "spectral": (0.0344, 0.0312),
+    "heat": (3.76, 2.37),
     "sun2007": (56.5, 1.39),
-    "bilateral": (178.0, 1.44),
+    "bilateral": (149.0, 1.66),
 }
 
 

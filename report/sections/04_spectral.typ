@@ -140,13 +140,18 @@ parallel to sharp features.
 
 *Cost.* The coursework called `eigs(D, k=1000, which='SM', ncv=2k+1)` on $D = M^(-1/2) C
 M^(-1/2)$: a non-symmetric Arnoldi solver on a symmetric matrix, converging to the smallest
-eigenvalues without shift-invert. We ran it here in a child process with a time cap ("> t" means
-it was stopped after $t$ seconds, unfinished), on the same #T.vertices vertices, on a machine
-shared with other jobs (1-minute load #T.cpu_load_1min at the end of the run): at $k =$ #T.k it
-ran for #capped(T.sm_at_k), at $k =$ #T.small_k for #(capped(T.sm_small)). `eigenbasis` took
-#T.eigenbasis_s s at $k =$ #T.k and #T.eigenbasis_small_s s at $k =$ #(T.small_k), checked and
-complete; under such load absolute times vary several-fold between runs.
-`bench/spectral.py` compares it with libigl's and SciPy's shift-invert solvers.
+eigenvalues without shift-invert. We ran it here in child processes on one BLAS thread each,
+beside the notebook's other cells, stopped after a cap on their own CPU time ("> t" means $t$
+CPU seconds without finishing; the times below are CPU seconds), on the same #T.vertices
+vertices (1-minute load #T.cpu_load_1min at the end of the run): at $k =$ #T.k it
+#if T.sm_at_k.seconds == none [ran for #capped(T.sm_at_k) without finishing] else [took #T.sm_at_k.seconds s],
+#if T.sm_small.seconds == none [and even at $k =$ #T.small_k it ran for #capped(T.sm_small)] else [at $k =$ #T.small_k #T.sm_small.seconds s];
+`eigenbasis` took #T.eigenbasis_s s and #T.eigenbasis_small_s s of wall time with #T.workers
+processes, checked and complete. On the
+smaller #T.finish.vertices\-vertex #T.finish.mesh it finishes:
+#T.finish.runs.map(r => [#capped(r.sm) at $k = #r.k$ (`eigenbasis` #r.eigenbasis_s s)]).join(" and ").
+`bench/spectral.py` compares
+`eigenbasis` with libigl's and SciPy's shift-invert solvers.
 
 *Reconstruction without $M$.* The coursework's eigenvectors were $M$-orthonormal ($phi =
 M^(-1/2) alpha$), but its reconstruction $sum_i (x^top phi_i) phi_i = Phi_k Phi_k^top X$ leaves

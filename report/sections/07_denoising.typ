@@ -32,8 +32,9 @@ seeded PCG64, so a noisy mesh is the same bytes on every run).
 $sqrt(1/n sum_i norm(x_i - x_i^*)^2)$ over the bounding-box diagonal; the mean angle between
 corresponding face normals (degrees), also restricted to the faces next to a sharp edge of the
 clean mesh (dihedral angle above #R.parameters.sharp_angle°, `metrics.sharp_faces`); the enclosed-volume ratio; and at
-$alpha = #D.grid_alpha$ the Hausdorff and Chamfer distances between the surfaces (area-uniform
-samples, exact point–triangle distances through a KD-tree). The vertex RMS has a floor no denoiser
+$alpha = #D.grid_alpha$, for the render grids, the Hausdorff distance between the surfaces
+(area-uniform samples, exact point–triangle distances through a KD-tree; the Chamfer distance is
+kept beside it in `results.json`). The vertex RMS has a floor no denoiser
 can pass: two thirds of isotropic noise lie in the tangent plane, where they move a vertex along
 the surface without changing its shape, so even a perfect surface keeps about
 $sqrt(2 slash 3) = #H.rms_floor$ of the noisy RMS. The normal error has no such floor.
@@ -51,8 +52,10 @@ noisy mesh, Taubin's $lambda|mu$ @taubin1995 at the same step ($mu = -0.53 lambd
 spectral cut-off (projection on the first $k <= #D.basis_k$ eigenvectors) and the heat-kernel low-pass
 $e^(-t lambda)$ on the first #D.basis_k eigenpairs, Sun et al.'s thresholded normal
 filtering @sun2007 and bilateral normal filtering @zheng2011, the last two followed by the same
-vertex update. The spectral methods use the clean mesh's eigenbasis (computed once per mesh; the
-noisy mesh's own costs an eigen-solve per noisy copy): an advantage the others do not get.
+vertex update. The spectral methods filter in the noisy mesh's own eigenbasis, as a user without
+the truth must and as the original did: one eigen-solve per noisy copy (#N.noisy_bases of them,
+the first #D.basis_k pairs each, in a sweep of their own); the clean mesh's basis appears only in
+the comparison at the original's settings below.
 
 *Choosing the parameter.* Each method has one strength parameter ($lambda$ for implicit, the
 iteration count for explicit, Taubin and the two filters, $k$, $t$). The _oracle_ minimises the
@@ -93,7 +96,8 @@ only with neighbours on the same side. @fig-denoise-grid-box shows it.
 
 #nbfig("07_denoising", "grid_" + sharp-mesh + ".png",
   [The #sharp-mesh at $alpha = #D.grid_alpha$ (seed 0): noisy, then each method at its oracle
-  setting; each title gives the vertex RMS over the diagonal and the mean normal error.],
+  setting; each title gives the vertex RMS and the Hausdorff distance between the surfaces (Hd),
+  both over the diagonal, and the mean normal error.],
   width: 82%, label: <fig-denoise-grid-box>)
 
 #let cols = (auto, auto, auto) + methods.map(_ => auto)
@@ -126,11 +130,15 @@ noise that smoothing removes. @fig-denoise-grid-smooth shows $alpha = #D.grid_al
 
 #nbfig("07_denoising", "grid_" + smooth-mesh + ".png",
   [The #smooth-mesh at $alpha = #D.grid_alpha$ (seed 0), noisy, then each method at its oracle
-  setting; titles: vertex RMS over the diagonal and mean normal error.], width: 82%,
+  setting; titles: vertex RMS and Hausdorff distance (Hd) over the diagonal, mean normal
+  error.], width: 82%,
   label: <fig-denoise-grid-smooth>)
 
-*Large noise.* At the largest $alpha$ a spectral low-pass is the best method on every mesh (on
-the #smooth-mesh #hb.high.best, #hb.high.best_over_noisy of the noisy RMS), and no method
+*Large noise.* From $alpha = #R.parameters.large_noise$ on, a spectral low-pass in the noisy
+mesh's own basis is the best method at every level on every mesh run there
+(#names(N.headline.large_noise_meshes)); on the #smooth-mesh at $alpha = #hb.high.alpha$,
+#hb.high.best leaves #hb.high.best_over_noisy of the noisy RMS, #hb.high.laplacian_over_best
+times less than the best Laplacian flow (#hb.high.laplacian). No method
 restores the normals (mean error #hb.high.best_normal° at best, noisy #hb.high.noisy_normal°).
 #if "filters_high_sharp" in N.headline [The normal filters fail first: from $alpha = #R.parameters.large_noise$ their
 normals next to the creases are #H.filters_high_sharp° off or worse, more than implicit

@@ -48,13 +48,16 @@ creases too, keeping the noise as if it were a feature.
   the original noted in section 6.] #if N.original == none [This
   quick build has no bunny; the full report measures the original's $lambda$ on it.]
 - "As the noise increases the result is not very good": it stands, with numbers, for every method,
-  feature-preserving or not; at the largest noise a spectral low-pass does best here, but in the
-  clean mesh's eigenbasis (section 7), an advantage no real denoiser has: this is an upper bound
-  on what spectral filtering can do, not evidence that it beats the others on a scan.
+  feature-preserving or not. The best at large noise is a spectral low-pass computed in the noisy
+  mesh's own eigenbasis (on the #smooth-mesh at $alpha = #hb.high.alpha$, #hb.high.best leaves
+  #hb.high.best_over_noisy of the noisy vertex RMS, #hb.high.laplacian_over_best times less than
+  #hb.high.laplacian smoothing), and it still restores no normals.
 - "The method based on spectrum analysis is not good at reconstructing the details": it stands at
-  small noise (a cut-off at #D.basis_k eigenvectors is worse than the noisy mesh there, even in the
-  clean mesh's basis); at large noise it is the best of the seven only with that borrowed basis,
-  so the original's verdict is not overturned by this study.
+  small noise, where a cut-off at #D.basis_k eigenvectors leaves up to #H.spectral_low_over_noisy
+  times the noisy vertex RMS. It is not a verdict on the method: once the noise is larger than
+  the detail, discarding the high frequencies is what works, and from
+  $alpha = #R.parameters.large_noise$ on the low-pass is the best of the seven methods on every
+  mesh tried there.
 - The binary search "by eye" for $lambda$ is replaced by an oracle against the truth and by a
   blind rule from the noisy mesh alone; the blind rule's vertex RMS is within
   #H.gap_median (median) and #H.gap_max (worst) of the oracle's.

@@ -131,3 +131,65 @@ def with_noise(meshes, sigma, *, seed=0):
                "noise_sigma_over_h": float(sigma), "noise_seed": int(seed)}
         out.append(NamedMesh(m.name, V, m.F, rec))
     return out
+
+
+class CappedRun:
+    """``fn(*args)`` in a forked child on one BLAS thread, stopped after ``cap`` seconds of its
+    own CPU time; for timing a slow method honestly while the notebook goes on.
+
+    The cap counts the child's CPU time (``/proc/<pid>/stat``; wall time where there is no
+    ``/proc``), so "did not finish within ``cap`` s" holds however busy the machine is, and a
+    finished run reports its CPU time (``os.wait4``). Start it, do other work, then call
+    :meth:`result`.
+
+    Examples
+    --------
+    >>> run = CappedRun(sum, range(10), cap=5.0)
+    >>> r = run.result()
+    >>> r["capped_at"] is None and r["seconds"] >= 0.0
+    True
+    """
+
+    def __init__(self, fn, *args, cap):
+        import os
+
+        self.cap = float(cap)
+        self._start = time.perf_counter()
+        self.pid = os.fork()
+        if self.pid == 0:  # the child: run, then leave without the parent's exit handlers
+            code = 1
+            try:
+                from threadpoolctl import threadpool_limits
+
+                with threadpool_limits(limits=1):
+                    fn(*args)
+                code = 0
+            finally:
+                os._exit(code)
+
+    def _cpu(self):
+        import os
+
+        try:
+            with open(f"/proc/{self.pid}/stat") as fh:
+                fields = fh.read().rsplit(")", 1)[1].split()
+        except OSError:
+            return time.perf_counter() - self._start
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+    def result(self, poll=0.05):
+        """``{"seconds": CPU seconds or None, "capped_at": None or cap}`` (waits for it)."""
+        import os
+        import signal
+
+        while True:
+            pid, status, usage = os.wait4(self.pid, os.WNOHANG)
+            if pid:
+                if os.waitstatus_to_exitcode(status) != 0:
+                    raise RuntimeError(f"CappedRun: the child failed (status {status})")
+                return {"seconds": usage.ru_utime + usage.ru_stime, "capped_at": None}
+            if self._cpu() >= self.cap:
+                os.kill(self.pid, signal.SIGKILL)
+                os.wait4(self.pid, 0)
+                return {"seconds": None, "capped_at": self.cap}
+            time.sleep(poll)
