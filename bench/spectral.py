@@ -1,7 +1,7 @@
 """Benchmark: meshlap.spectral.eigenbasis against libigl and SciPy (a script, not a test).
 
-    python bench/spectral.py [--cases torus50k:100,dragon_substitute:100,armadillo:300,armadillo:1000] [--cap 900]
-                             [--workers 2] [--only meshlap,eigsh,igl]
+    python bench/spectral.py [--cases torus50k:100,dragon_substitute:100,armadillo:300,...]
+                             [--cap 900] [--workers 2] [--only meshlap,eigsh,igl]
 
 For each case (mesh:k) it computes the k smallest pairs of S φ = λ M φ (S = −C, Voronoi M) with
 * meshlap: ``spectral.eigenbasis`` (spectrum slicing, inertia-counted bands, ``--workers``);
@@ -113,7 +113,8 @@ def run(method, V, F, k, workers, cap, tol=1e-10):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--cases", default="torus50k:100,dragon_substitute:100,armadillo:300,armadillo:1000")
+    ap.add_argument("--cases",
+                    default="torus50k:100,dragon_substitute:100,armadillo:300,armadillo:1000")
     ap.add_argument("--cap", type=float, default=900.0, help="seconds per run")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--only", default="meshlap,eigsh,igl")

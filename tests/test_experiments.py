@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 from meshlap import datasets, shapes
 from meshlap.errors import MeshError
-from meshlap.report import results
-from meshlap.report import experiments
+from meshlap.report import experiments, results
 from meshlap.report.experiments import NamedMesh, best_of, load_meshes, parameters
 
 # ------------------------------------------------------------------------------------------------
