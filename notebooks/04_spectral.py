@@ -279,7 +279,9 @@ k_grid = sorted({int(round(x)) for x in np.geomspace(1, k_max, 28)} | set(ks))
 
 def errors_of(X):
     d = np.linalg.norm(X - V, axis=1)
-    haus = float(cKDTree(X).query(V)[0].max())
+    # One point per distinct position: at k = 1, X is one point n times, and a KD-tree of n
+    # equal points cannot split (2 s a query against 0.03 s).
+    haus = float(cKDTree(np.unique(X, axis=0)).query(V)[0].max())
     return float(np.sqrt(np.mean(d**2)) / diag), haus / diag
 
 
