@@ -40,7 +40,7 @@ workers = 2
 # armadillo, run side by side), and, on a smaller mesh where it does finish, at finish_ks.
 sm_cap_s = 60.0  # CPU seconds of the run at the original's k
 quick_sm_cap_s = 5.0
-sm_small_cap_s = 30.0  # and at the small k
+sm_small_cap_s = 20.0  # and at the small k
 quick_sm_small_cap_s = 3.0
 sm_finish_k = 10
 quick_sm_finish_k = 5
@@ -66,6 +66,7 @@ from matplotlib.figure import Figure
 from meshlap import geometry, operators, shapes, spectral
 from meshlap.report import figures, render, results
 from scipy.spatial import cKDTree
+from scipy.spatial.distance import directed_hausdorff
 
 if quick:
     mesh, k_max, recon_ks, cutoff_k = quick_mesh, quick_k_max, quick_recon_ks, quick_cutoff_k
@@ -277,11 +278,15 @@ display(view(X_view, F, {"distance to the input / diagonal":
 k_grid = sorted({int(round(x)) for x in np.geomspace(1, k_max, 28)} | set(ks))
 
 
-def errors_of(X):
+def errors_of(X, near=True):
+    """RMS and one-sided Hausdorff over the diagonal. Both ways of the Hausdorff are exact:
+    early-break search (``directed_hausdorff``) is fast when X lies near V (0.01-0.2 s), a KD-tree
+    of X when X is far from V, as the sum without M is (0.06 s; 2 s the other way)."""
     d = np.linalg.norm(X - V, axis=1)
-    # One point per distinct position: at k = 1, X is one point n times, and a KD-tree of n
-    # equal points cannot split (2 s a query against 0.03 s).
-    haus = float(cKDTree(np.unique(X, axis=0)).query(V)[0].max())
+    if near:
+        haus = directed_hausdorff(V, X, seed=0)[0]
+    else:  # distinct points only: a KD-tree of n equal points (k = 1) cannot split
+        haus = float(cKDTree(np.unique(X, axis=0)).query(V)[0].max())
     return float(np.sqrt(np.mean(d**2)) / diag), haus / diag
 
 
@@ -297,7 +302,7 @@ for k in k_grid:
     XM, Xp = recon(k), recon(k, plain=True)
     D = V - XM
     rms_M, haus_M = errors_of(XM)
-    rms_p, haus_p = errors_of(Xp)
+    rms_p, haus_p = errors_of(Xp, near=False)
     rms_s, haus_s = errors_of(best_scaled(Xp))
     curve.append({"k": k, "m_norm": float(np.sqrt(np.sum(D * (M @ D)) / area) / diag),
                   "rms_M": rms_M, "hausdorff_M": haus_M, "rms_plain": rms_p,
