@@ -38,7 +38,7 @@ quick_cutoff_k = 30
 workers = 2
 # The original's eigs(which='SM'): a time cap at its k and at a small k (both unfinished on
 # armadillo, run side by side), and, on a smaller mesh where it does finish, at finish_ks.
-sm_cap_s = 60.0  # CPU seconds of the run at the original's k
+sm_cap_s = 40.0  # CPU seconds of the run at the original's k
 quick_sm_cap_s = 5.0
 sm_small_cap_s = 20.0  # and at the small k
 quick_sm_small_cap_s = 3.0
@@ -387,12 +387,7 @@ ringing
 # `workers` processes. Timings go to `timings.json` (machine-dependent), not `results.json`.
 
 # %%
-sm_big, sm_small = (run.result() for run in original_runs)
-for run, k in ((sm_big, k_max), (sm_small, sm_finish_k)):
-    run["k"] = k
-t0 = time.perf_counter()
-spectral.eigenbasis(V, F, sm_finish_k, progress=False)
-t_ours_small = time.perf_counter() - t0
+# The smaller mesh first, while the two capped runs still go on (CPU times are unaffected).
 (fdata,) = experiments.load_meshes([finish_mesh])
 finish = {"mesh": fdata.short_name, "vertices": len(fdata.V), "runs": []}
 D_finish = scaled(fdata.V, fdata.F)
@@ -401,6 +396,12 @@ for k in finish_ks:
     t0 = time.perf_counter()
     spectral.eigenbasis(fdata.V, fdata.F, k, workers=workers, progress=False)
     finish["runs"].append({"k": k, "sm": {**run, "k": k}, "eigenbasis_s": time.perf_counter() - t0})
+sm_big, sm_small = (run.result() for run in original_runs)
+for run, k in ((sm_big, k_max), (sm_small, sm_finish_k)):
+    run["k"] = k
+t0 = time.perf_counter()
+spectral.eigenbasis(V, F, sm_finish_k, progress=False)
+t_ours_small = time.perf_counter() - t0
 timings = {"vertices": len(V), "k": k_max, "eigenbasis_s": t_ours, "workers": workers,
            "sm_at_k": sm_big, "sm_small": sm_small, "small_k": sm_finish_k,
            "eigenbasis_small_s": t_ours_small, "finish": finish,
