@@ -35,6 +35,7 @@ import numpy as np
 import scipy
 from meshlap import datasets, operators, shapes, spectral
 from meshlap._files import write_text
+from meshlap.errors import MeshError
 
 try:
     import igl
@@ -131,7 +132,11 @@ def main(argv=None):
     rows = []
     for case in args.cases.split(","):
         name, k = case.split(":")
-        V, F = load_case(name)
+        try:
+            V, F = load_case(name)
+        except MeshError as exc:  # e.g. a course mesh offline without MESHLAP_MESH_DIR
+            print(f"bench/spectral.py: {exc}", file=sys.stderr)
+            return 2
         k = int(k)
         row = {"mesh": name, "vertices": len(V), "k": k}
         for m in methods:

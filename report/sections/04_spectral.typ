@@ -145,7 +145,7 @@ beside the notebook's other cells, stopped after a cap on their own CPU time (">
 CPU seconds without finishing; the times below are CPU seconds), on the same #T.vertices
 vertices (1-minute load #T.cpu_load_1min at the end of the run): at $k =$ #T.k it
 #if T.sm_at_k.seconds == none [ran for #capped(T.sm_at_k) without finishing] else [took #T.sm_at_k.seconds s],
-#if T.sm_small.seconds == none [and even at $k =$ #T.small_k it ran for #capped(T.sm_small)] else [at $k =$ #T.small_k #T.sm_small.seconds s];
+#if T.sm_small.seconds == none [and even at $k =$ #T.small_k it ran for #capped(T.sm_small)\;] else [at $k =$ #T.small_k #T.sm_small.seconds s\;]
 `eigenbasis` took #T.eigenbasis_s s and #T.eigenbasis_small_s s of wall time with #T.workers
 processes, checked and complete. On the
 smaller #T.finish.vertices\-vertex #T.finish.mesh it finishes:

@@ -136,9 +136,9 @@ noise that smoothing removes. @fig-denoise-grid-smooth shows $alpha = #D.grid_al
 
 *Large noise.* From $alpha = #R.parameters.large_noise$ on, a spectral low-pass in the noisy
 mesh's own basis is the best method at every level on every mesh run there
-(#names(N.headline.large_noise_meshes)); on the #smooth-mesh at $alpha = #hb.high.alpha$,
-#hb.high.best leaves #hb.high.best_over_noisy of the noisy RMS, #hb.high.laplacian_over_best
-times less than the best Laplacian flow (#hb.high.laplacian). No method
+(#names(N.headline.large_noise_meshes)); on the #smooth-mesh at $alpha = #hb.high.alpha$ the
+best method (#hb.high.best) leaves #hb.high.best_over_noisy of the noisy RMS,
+#hb.high.laplacian_over_best times less than the best Laplacian flow (#hb.high.laplacian). No method
 restores the normals (mean error #hb.high.best_normal° at best, noisy #hb.high.noisy_normal°).
 #if "filters_high_sharp" in N.headline [The normal filters fail first: from $alpha = #R.parameters.large_noise$ their
 normals next to the creases are #H.filters_high_sharp° off or worse, more than implicit

@@ -49,9 +49,10 @@ creases too, keeping the noise as if it were a feature.
   quick build has no bunny; the full report measures the original's $lambda$ on it.]
 - "As the noise increases the result is not very good": it stands, with numbers, for every method,
   feature-preserving or not. The best at large noise is a spectral low-pass computed in the noisy
-  mesh's own eigenbasis (on the #smooth-mesh at $alpha = #hb.high.alpha$, #hb.high.best leaves
-  #hb.high.best_over_noisy of the noisy vertex RMS, #hb.high.laplacian_over_best times less than
-  #hb.high.laplacian smoothing), and it still restores no normals.
+  mesh's own eigenbasis (on the #smooth-mesh at $alpha = #hb.high.alpha$ the best method,
+  #hb.high.best, leaves #hb.high.best_over_noisy of the noisy vertex RMS,
+  #hb.high.laplacian_over_best times less than #hb.high.laplacian smoothing), and it still restores
+  no normals.
 - "The method based on spectrum analysis is not good at reconstructing the details": it stands at
   small noise, where a cut-off at #D.basis_k eigenvectors leaves up to #H.spectral_low_over_noisy
   times the noisy vertex RMS. It is not a verdict on the method: once the noise is larger than
@@ -67,6 +68,6 @@ creases too, keeping the noise as if it were a feature.
   about #H.rms_floor of its noisy value, because two thirds of the noise slide vertices along the
   surface; the normal error and the surface distances measure the shape instead.
 
-*Cost.* Section 7's notebook took #T7.wall s on the 2-core machine while other jobs shared
-it; `make report` from clean for all seven sections was not timed in this session
-(`bench/walltimes.py` measures it).
+*Cost.* Section 7's notebook took #T7.wall s of wall time on the 2-core machine, its
+#T7.computed settings #T7.cells s of compute in all; `make report` runs it beside the lighter
+notebooks of sections 1–3, 5 and 6, two at a time (`bench/walltimes.py` times the whole build).
