@@ -37,9 +37,9 @@ _ARPACK_TOL = 1e-3
 #: Pairs whose relative residual (as :func:`meshlap.spectral.eigen_errors` defines it) exceeds
 #: this multiple of the residual asked for after ARPACK are refined once (:func:`_polish`).
 _POLISH = 0.1
-#: Krylov space size per wanted pair in each band's ARPACK call: 1.25 took a third of the
-#: time of the usual 2 for k = 200 on a 5k-vertex torus (fewer vectors to orthogonalise against
-#: outweigh more restarts), at the same residual.
+#: Krylov space size per wanted pair in each band's ARPACK call. With QDLDL solves 2 beat 1.25
+#: on armadillo (three bands of 52 pairs: 2.4–2.9 CPU s against 3.25–3.4), where a solve costs
+#: as much as an ARPACK iteration's own work; 1.25 had won on a 5k-vertex torus with SuperLU.
 _NCV = 2.0
 
 

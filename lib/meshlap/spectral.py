@@ -228,7 +228,7 @@ def _orthogonalize_across(S, m, lam, Phi, G, tol, *, link=0.1, copy=True):
     return lam, Phi, np.concatenate(changed)
 
 
-def _repair(S, M, m, lam, Phi, res, G, tol):
+def _repair(S, m, lam, Phi, res, G, tol):
     """Make ``Phi`` ``M``-orthonormal across bands (:func:`_orthogonalize_across`), sort, and
     update the residuals and the Gram matrix for the pairs redone only. ``Phi`` is changed in
     place."""
@@ -376,7 +376,7 @@ def eigenbasis(V, F, k, *, mass="voronoi", tol=1e-10, cache=None, method="auto",
                                       progress=progress, workers=workers)
     res, orth, G = _errors(S, M, m, lam, Phi)
     if orth > tol:
-        lam, Phi, res, orth = _repair(S, M, m, lam, Phi, res, G, tol)
+        lam, Phi, res, orth = _repair(S, m, lam, Phi, res, G, tol)
     if res.max(initial=0.0) > tol or orth > tol:
         raise RuntimeError(
             f"eigenbasis: check failed, max relative residual {res.max():.2e}, "

@@ -60,8 +60,8 @@ creases too, keeping the noise as if it were a feature.
   $alpha = #R.parameters.large_noise$ on the low-pass is the best of the seven methods on every
   mesh tried there.
 - The binary search "by eye" for $lambda$ is replaced by an oracle against the truth and by a
-  blind rule from the noisy mesh alone; the blind rule's vertex RMS is within
-  #H.gap_median (median) and #H.gap_max (worst) of the oracle's.
+  blind rule from the noisy mesh alone; the blind rule's vertex RMS is #H.gap_median times
+  the oracle's in the median and #H.gap_max times at worst.
 - The feature-preserving filter of @sun2007, cited and not tried, does what was claimed for it at
   creases, and so does the bilateral filter of @zheng2011.
 - A limit the original could not see by eye: the vertex RMS of isotropic noise cannot fall below
