@@ -276,7 +276,7 @@ err_field = np.abs(curvature.mean_curvature(Ve, Fe) - He_true) / He_true
 figures.field_figure([(Ve, Fe)], [err_field], f"{out_dir}/ellipsoid_error.png",
                      titles=[f"ellipsoid level {error_level}"], views=["front", "top", "right"],
                      label="relative error of the cotangent $H$", clips=[(0.0, error_threshold)],
-                     ncols=3)
+                     ncols=3, shared_bar=True)
 
 # %% [markdown]
 # The same ellipsoid to turn and zoom: its error (as in the figure), the true $H$ and the

@@ -154,7 +154,7 @@ def test_field_figure_explicit_clips_need_a_linear_scale(tiny_meshes, tmp_path):
 @pytest.mark.parametrize("scale", ["linear", "log", "asinh"])
 def test_colorbar_ticks_are_round_numbers_inside_the_bar(scale):
     from meshlap.report.colors import scaled
-    from meshlap.report.figures import colorbar_ticks
+    from meshlap.report.figures import bar_label, colorbar_ticks
 
     rng = np.random.default_rng(1)
     field = np.exp(rng.normal(size=500)) * (1 if scale == "log" else rng.choice([-1, 1], 500))
@@ -165,9 +165,73 @@ def test_colorbar_ticks_are_round_numbers_inside_the_bar(scale):
     assert all(lo - 1e-12 <= p <= hi + 1e-12 for p in positions)
     assert positions == sorted(positions)
     for p, text in zip(positions, labels, strict=True):
-        assert not any(c.isalpha() for c in text.replace("×", "")), text  # numbers, not words
+        assert not any(c.isalpha() for c in text.replace("\\times", "")), text  # numbers
         value = float(inverse(p))
-        assert results.format_number(value, sig=2) == text  # the label is where it is drawn
+        assert bar_label(value) == text  # the label is where it is drawn
+
+
+def _label_value(text):
+    """The number a bar label shows (plain decimal or mathtext m×10^e)."""
+    text = text.replace("\u2212", "-")
+    if text.startswith("$"):
+        mantissa, exponent = text.strip("$").split("{\\times}10^")
+        return float(mantissa) * 10.0 ** int(exponent.strip("{}"))
+    return float(text)
+
+
+@pytest.mark.parametrize("value, text", [
+    (1.4e-4, "0.00014"), (0.0042, "0.0042"), (0.004, "0.004"), (1.3, "1.3"), (84000.0, "84000"),
+    (-3.0, "\u22123"), (0.0, "0"), (1.9e-5, "$1.9{\\times}10^{-5}$"), (2e6, "$2{\\times}10^{6}$")])
+def test_bar_labels_have_no_small_superscripts_where_a_decimal_is_short(value, text):
+    from meshlap.report.figures import bar_label
+
+    assert bar_label(value) == text
+    assert not any(c in text for c in "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")  # Unicode exponents print at ~5 pt
+    assert _label_value(text) == pytest.approx(value)
+
+
+def test_log_bar_ticks_label_the_ends_and_the_round_values_that_fit():
+    from meshlap.report.figures import log_bar_ticks
+
+    lo, hi = np.log10(1.31e-4), np.log10(1.58e-3)
+    inv = lambda x: 10.0**x  # noqa: E731
+    wide, wide_labels, wide_minor = log_bar_ticks(lo, hi, inv, width_px=2000, char_px=20)
+    values = [_label_value(t) for t in wide_labels]
+    assert values[0] == pytest.approx(1.4e-4) and values[-1] == pytest.approx(1.5e-3)  # ends
+    assert len(wide_labels) == 5  # the cap: ends and three of 2, 5 x 1e-4 and 1e-3
+    assert all(v in (2e-4, 5e-4, 1e-3) for v in np.round(values[1:-1], 12))
+    assert wide == sorted(wide) and all(lo <= p <= hi for p in wide)
+    # a narrow bar: fewer labels, on two lines where one would not hold them, none touching
+    # on its line; the values left unlabelled become minor ticks
+    narrow, narrow_labels, narrow_minor = log_bar_ticks(lo, hi, inv, width_px=300, char_px=20)
+    assert 2 <= len(narrow_labels) < len(wide_labels)
+    assert len(narrow_labels) + len(narrow_minor) == 2 + 3  # ends + the three 1-2-5 values
+    x = [(p - lo) / (hi - lo) * 300 for p in narrow]
+    spans = []
+    for k, (c, text) in enumerate(zip(x, narrow_labels, strict=True)):
+        w = len(text.strip("\n")) * 20
+        span = (c, c + w) if k == 0 else (c - w, c) if k == len(x) - 1 else (c - w / 2, c + w / 2)
+        spans.append((text.startswith("\n"), span))
+    for line in (False, True):
+        row = sorted(span for second, span in spans if second == line)
+        assert all(row[k][1] <= row[k + 1][0] for k in range(len(row) - 1)), row
+    assert any(text.startswith("\n") for text in narrow_labels)  # this bar needs two lines
+
+
+def test_field_figure_shared_bar_draws_one_bar_and_needs_one_range(tiny_meshes, tmp_path):
+    fields = _fields(tiny_meshes)
+    lo = min(float(f.min()) for f in fields)
+    hi = max(float(f.max()) for f in fields)
+    one = field_figure(tiny_meshes, fields, tmp_path / "s.png", label="H", size=(160, 160),
+                       clips=[(lo, hi)] * len(fields), shared_bar=True)
+    each = field_figure(tiny_meshes, fields, tmp_path / "e.png", label="H", size=(160, 160),
+                        clips=[(lo, hi)] * len(fields))
+    assert one == each  # the same ranges
+    with Image.open(tmp_path / "s.png") as a, Image.open(tmp_path / "e.png") as b:
+        assert a.size[0] == b.size[0]
+    with pytest.raises(ValueError, match="same range"):
+        field_figure(tiny_meshes, fields, tmp_path / "x.png", label="H", size=(160, 160),
+                     clips=[(lo, hi), (lo, 2 * hi)], shared_bar=True)
 
 
 def test_saved_figures_record_dpi_and_smallest_font(tmp_path):

@@ -171,7 +171,8 @@ to #D.uv_sphere.inner_ring_min_over_mean next to the polar rings, as the edges s
 
 #nbfig("01_uniform", "uv_sphere.png",
   [A UV sphere, whose true mean curvature is constant. Left: $H_u$, right: the cotangent $H$ of
-  @sec-cotan, each divided by its mean and shown on one common #scale-note.linear.], width: 60%,
+  @sec-cotan, each divided by its mean and shown on one common #scale-note.linear (one colour bar for
+  both).], width: 60%,
   label: <fig-uv-sphere>)
 
 #let skipped = R.results.at("sampling_skipped", default: ())

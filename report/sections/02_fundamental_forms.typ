@@ -125,7 +125,7 @@ levels.
   #R.results.convergence.find(r => r.level == R.parameters.error_level).H_vertices_above_threshold
   as at every finer level), seen from $+z$ ("front", $y$ up), $+y$ ("top") and $+x$ ("right",
   where $(a, 0, 0)$ faces the camera), on a #scale-note.linear that saturates at
-  #D.threshold_percent % (the three bars are one scale). The largest errors sit on a few
+  #D.threshold_percent % (one colour bar for the three views). The largest errors sit on a few
   isolated vertices; the faint lines are the seams.],
   width: 90%, label: <fig-ellipsoid-error>)
 

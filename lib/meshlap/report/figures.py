@@ -35,9 +35,14 @@ from meshlap.report.render import render
 from meshlap.report.results import format_number
 from meshlap.validation import validate
 
-__all__ = ["panel", "field_figure", "colorbar_ticks", "crop_around", "view_towards",
+__all__ = ["panel", "field_figure", "colorbar_ticks", "bar_label", "log_bar_ticks", "crop_around", "view_towards",
            "min_font_points", "save_png", "save_figure", "show_in_notebook", "join_grids",
            "side_by_side"]
+
+
+#: The share of a panel's width its colour bar takes, and the bar labels' size over the titles'.
+BAR_SHARE = 0.88
+TICK_SCALE = 0.85
 
 
 def save_png(path, rgba):
@@ -91,6 +96,7 @@ def panel(
     fontsize=11,
     colorbars=None,
     footer=None,
+    shared_colorbar=None,
 ):
     """Compose rendered meshes into one figure: a grid of images, titles and a colour bar.
 
@@ -121,6 +127,9 @@ def panel(
         ``dict(cmap=..., clip=(lo, hi), ticks=[...], ticklabels=[...])`` with the ticks at
         positions in ``clip`` (e.g. from :func:`colorbar_ticks`, numbers in the field's units).
         For panels with ranges of their own, where one shared bar could only say "low, high".
+    shared_colorbar : dict, optional
+        One horizontal colour bar under the whole grid, in the format of ``colorbars``' items,
+        for panels that share one range (one bar, not a copy under every panel).
     footer : str, optional
         One centred line under the grid (the field and its colour scale).
     size : (width, height)
@@ -149,6 +158,8 @@ def panel(
         raise ValueError(f"panel got {n} items but {len(titles)} titles")
     if colorbars is not None and len(colorbars) != n:
         raise ValueError(f"panel got {n} items but {len(colorbars)} colorbars")
+    if colorbars is not None and shared_colorbar is not None:
+        raise ValueError("panel takes colorbars (one per item) or shared_colorbar, not both")
     ncols = int(ncols) if ncols else min(n, 4)
     nrows = math.ceil(n / ncols)
     images = [_as_image(item, size) for item in items]
@@ -160,12 +171,16 @@ def panel(
     title_px = math.ceil((1.25 * lines + 0.75) * fontsize * pt) if titles is not None else 0
     sup_px = math.ceil(2.4 * fontsize * pt) if suptitle else 0
     # a horizontal bar 0.7 em thick, then its tick labels (0.9 em) and some air
-    cbar_px = math.ceil(3.0 * fontsize * pt) if colorbars is not None else 0
+    # (a second line of labels, where a log bar staggers them, takes one more em)
+    two_lines = any("\n" in str(lab) for cb in list(colorbars or []) + [shared_colorbar] if cb
+                    for lab in cb.get("ticklabels") or ())
+    cbar_px = math.ceil((3.0 + two_lines) * fontsize * pt) if colorbars is not None else 0
     foot_px = math.ceil(1.8 * fontsize * pt) if footer else 0
+    shared_px = math.ceil((3.0 + two_lines) * fontsize * pt) if shared_colorbar is not None else 0
     margin = math.ceil(6 * pt)
     row_h = ch + title_px + cbar_px
     grid_w, grid_h = ncols * cw, nrows * row_h
-    H = grid_h + sup_px + foot_px + 2 * margin
+    H = grid_h + shared_px + sup_px + foot_px + 2 * margin
     fig = Figure(figsize=(1, 1), dpi=dpi, facecolor="white")
 
     # every element is placed in pixels; place(W) converts to figure fractions once the width
@@ -183,8 +198,13 @@ def panel(
             t = fig.text(0, 0, titles[k], ha="center", va="bottom", fontsize=fontsize)
             rects.append((t, (x0 + cw / 2, y_top - 0.2 * title_px)))
         if colorbars is not None and colorbars[k]:
-            bar_rect = (x0 + 0.12 * cw, y_top + ch, 0.76 * cw, 0.7 * fontsize * pt)
+            bar_rect = (x0 + (1 - BAR_SHARE) / 2 * cw, y_top + ch, BAR_SHARE * cw,
+                        0.7 * fontsize * pt)
             rects.append(_panel_colorbar(fig, colorbars[k], fontsize, bar_rect))
+    if shared_colorbar is not None:
+        bar_rect = (margin + 0.2 * grid_w, margin + sup_px + grid_h + 0.1 * fontsize * pt,
+                    shared_bar_width(grid_w), 0.7 * fontsize * pt)
+        rects.append(_panel_colorbar(fig, shared_colorbar, fontsize, bar_rect))
     if footer:
         t = fig.text(0, 0, footer, ha="center", va="bottom", fontsize=fontsize)
         rects.append((t, "footer"))
@@ -261,7 +281,8 @@ def _panel_colorbar(fig, spec, fontsize, rect):
     ticks = spec.get("ticks")
     ticks = [lo, hi] if ticks is None else list(ticks)
     bar = fig.colorbar(mappable, cax=cax, orientation="horizontal", ticks=ticks)
-    bar.ax.tick_params(labelsize=0.9 * fontsize, length=0.3 * fontsize, pad=0.15 * fontsize)
+    bar.ax.tick_params(labelsize=TICK_SCALE * fontsize, length=0.35 * fontsize, width=1.2,
+                       pad=0.15 * fontsize)
     labels = spec.get("ticklabels")
     if labels is None:
         bar.ax.xaxis.set_major_formatter(_tick_formatter(ticks))
@@ -275,7 +296,7 @@ def _panel_colorbar(fig, spec, fontsize, rect):
     minor = spec.get("minor", ())
     if len(minor):  # unlabelled ticks (1, 2, 5 × 10^k on a log bar): the scale between labels
         bar.ax.set_xticks(list(minor), minor=True)
-        bar.ax.tick_params(which="minor", length=0.2 * fontsize, width=0.5)
+        bar.ax.tick_params(which="minor", length=0.25 * fontsize, width=1.0)
     for m in spec.get("marks", ()):  # reference values: a line across the bar
         bar.ax.axvline(m, color="black", lw=1.6)
     bar.outline.set_linewidth(0.5)
@@ -303,8 +324,104 @@ def colorbar_ticks(lo, hi, inverse, *, count=3):
         rounded.append(r)
     rounded = sorted(set(rounded))
     positions = np.interp(rounded, values, grid)
-    labels = [format_number(r, sig=2) for r in rounded]
+    labels = [bar_label(r) for r in rounded]
     return [float(p) for p in positions], labels
+
+
+def bar_label(value):
+    """A colour-bar label with two significant digits, every glyph at the label's own size.
+
+    Plain decimals for 1e-4 <= |value| < 1e5 ("0.00014", "0.0042", "84000"): a printed
+    superscript exponent (``1.4×10⁻⁴``) is about 70 % of the label's size, under the report's
+    7 pt at the sizes the figures print. Beyond that range, matplotlib mathtext
+    (``$1.4{\\times}10^{-5}$``). A typographic minus, and no trailing zeros when the rounded
+    value is exact ("0.004", not "0.0040").
+    """
+    value = float(value)
+    if value == 0:
+        return "0"
+    sign = "\u2212" if value < 0 else ""
+    v = abs(value)
+    e = math.floor(math.log10(v))
+    if -4 <= e < 5:
+        text = f"{v:.{max(1 - e, 0)}f}"
+        if "." in text and abs(float(text.rstrip("0").rstrip(".")) - v) <= 1e-12 * v:
+            text = text.rstrip("0").rstrip(".")
+        return sign + text
+    mantissa, exponent = f"{v:.1e}".split("e")
+    if abs(float(mantissa.rstrip("0").rstrip(".")) * 10.0 ** int(exponent) - v) <= 1e-12 * v:
+        mantissa = mantissa.rstrip("0").rstrip(".")
+    return f"${sign.replace(chr(0x2212), '-')}{mantissa}{{\\times}}10^{{{int(exponent)}}}$"
+
+
+def _label_chars(label):
+    """About how many digits wide ``label`` prints: a point counts a half, a minus 1.3 and a
+    mathtext superscript 0.7 of its characters."""
+    width = lambda text: (len(text) - 0.5 * text.count(".")  # noqa: E731
+                          + 0.3 * (text.count("\u2212") + text.count("-")))
+    label = label.strip("\n")
+    if not label.startswith("$"):
+        return width(label)
+    body = label.strip("$").replace("{\\times}", "x")
+    base, _, exponent = body.partition("^")
+    return width(base) + 0.7 * width(exponent.strip("{}"))
+
+
+def shared_bar_width(grid_w):
+    """The width in pixels of a colour bar shared by a grid ``grid_w`` pixels wide."""
+    return 0.6 * grid_w
+
+
+def log_bar_ticks(lo, hi, inverse, *, width_px, char_px, most=5):
+    """Labelled and unlabelled ticks for a log colour bar ``[lo, hi]`` ``width_px`` wide.
+
+    The two ends are labelled (rounded inwards, :func:`colorbar_ticks`); between them as many
+    of the values 1, 2 and 5 × 10^k as fit without their labels touching (``char_px`` pixels a
+    digit, one digit of air), up to ``most`` labels in all, each chosen where it is farthest
+    from the labels already placed. A label that would touch one on the first line goes on a
+    second line under it (its text starts with a newline); the other 1, 2, 5 × 10^k values get
+    unlabelled ticks. Returns ``(positions, labels, minor_positions)``.
+    """
+    ends, end_labels = colorbar_ticks(lo, hi, inverse, count=2)
+    span = (hi - lo) or 1.0
+    x = lambda p: (p - lo) / span * width_px  # noqa: E731
+
+    def extent(p, label, align):
+        w = _label_chars(label) * char_px
+        if align == "left":
+            return (x(p), x(p) + w)
+        if align == "right":
+            return (x(p) - w, x(p))
+        return (x(p) - w / 2, x(p) + w / 2)
+
+    rows = ([extent(ends[0], end_labels[0], "left")], [])
+    if len(ends) > 1:
+        rows[0].append(extent(ends[-1], end_labels[-1], "right"))
+    chosen = list(zip(ends, end_labels, strict=True))
+    free = [p for p in log_minor_ticks(lo, hi, inverse) if all(abs(p - q) > 1e-9 for q in ends)]
+    clear = lambda a, b, row: all(b + char_px <= c or a >= d + char_px  # noqa: E731
+                                  for c, d in row)
+    while len(chosen) < most:
+        best = None
+        for p in free:
+            label = bar_label(float(inverse(p)))
+            a, b = extent(p, label, "center")
+            if a < 0 or b > width_px:
+                continue
+            row = 0 if clear(a, b, rows[0]) else 1 if clear(a, b, rows[1]) else None
+            if row is None:
+                continue
+            gap = min(abs(p - q) for q, _ in chosen)
+            if best is None or (row, -gap) < (best[0], -best[1]):
+                best = (row, gap, p, label, (a, b))
+        if best is None:
+            break
+        row, _, p, label, ext = best
+        chosen.append((p, "\n" + label if row else label))
+        rows[row].append(ext)
+        free.remove(p)
+    chosen.sort()
+    return [p for p, _ in chosen], [lab for _, lab in chosen], free
 
 
 def log_minor_ticks(lo, hi, inverse):
@@ -473,7 +590,7 @@ def save_figure(fig, path, *, dpi=200):
 def field_figure(meshes, fields, path, *, label, titles=None, views=("front",), cmap="viridis",
                  percentile=98.0, symmetric=False, scale="linear", floor=None, ncols=4,
                  size=(520, 520), suptitle=None, clips=None, fontsize=15, view_titles=None,
-                 marks=None, nan_color=None):
+                 marks=None, nan_color=None, shared_bar=False):
     """A grid of meshes coloured by a scalar field, each clipped to its own percentile range.
 
     Every panel has a colour bar of its own under it, with numeric ticks in the field's units
@@ -485,7 +602,9 @@ def field_figure(meshes, fields, path, *, label, titles=None, views=("front",), 
     a figure set 100 % of a 16.6 cm text block prints its smallest label at about 7.3 pt; the
     PNG records its dpi and smallest font (see :func:`min_font_points`), so the report's layout
     test computes that size for every figure. Fewer columns print larger; more than four need a
-    larger ``fontsize``. A bar gets three numeric ticks, or its two ends when three would not fit.
+    larger ``fontsize``. A bar gets three numeric ticks, or its two ends when three would not fit;
+    a log bar gets its two ends and as many 1, 2, 5 × 10^k labels between them as fit (up to
+    five labels), the other 1, 2, 5 × 10^k values as unlabelled ticks (:func:`log_bar_ticks`).
 
     Parameters
     ----------
@@ -523,6 +642,9 @@ def field_figure(meshes, fields, path, *, label, titles=None, views=("front",), 
     nan_color : (3,) float in [0, 1], optional
         Colour of NaN values (default mid grey, :data:`meshlap.report.colors.NAN_GREY`); the
         caption should name it.
+    shared_bar : bool
+        Draw one colour bar under the grid instead of one under every panel; every panel must
+        then have the same range (e.g. equal ``clips``).
 
     Returns
     -------
@@ -546,6 +668,11 @@ def field_figure(meshes, fields, path, *, label, titles=None, views=("front",), 
         marks = [list(marks or ())] * len(fields)
     if len(marks) != len(fields):
         raise ValueError(f"marks: {len(marks)} lists for {len(fields)} fields")
+    if shared_bar and len({(float(lo), float(hi)) for lo, hi in clips}) != 1:
+        raise ValueError("shared_bar needs the same range on every panel")
+    bar_px = shared_bar_width(min(ncols, len(fields) * (1 if view_titles else len(views)))
+                              * size[0]) if shared_bar else BAR_SHARE * size[0]
+    char_px = 0.64 * TICK_SCALE * fontsize * 200 / 72  # a digit is about 0.64 em wide
     images, panel_titles, bars, ranges = [], [], [], {}
     for k, (m, name, field, (t, inverse), (lo, hi)) in enumerate(
             zip(meshes, titles, fields, transformed, clips, strict=True)):
@@ -557,18 +684,20 @@ def field_figure(meshes, fields, path, *, label, titles=None, views=("front",), 
                        ticklabels=[f"constant {value}"])
         else:
             ticks, labels = colorbar_ticks(lo, hi, inverse)
-            # about 0.6 em a character at 0.9 of the title size, against 76 % of the cell
-            fits = lambda labels: (sum(len(x) + 2 for x in labels)  # noqa: E731
-                                   * 0.54 * fontsize * 200 / 72 <= 0.76 * size[0])
-            if not fits(labels):
+            # the labels' characters, and two of air each, against the bar's width
+            fits = lambda labels: (sum(_label_chars(x) + 2 for x in labels)  # noqa: E731
+                                   * char_px <= bar_px)
+            minor = []
+            if scale == "log":
+                ticks, labels, minor = log_bar_ticks(lo, hi, inverse, width_px=bar_px,
+                                                     char_px=char_px)
+            elif not fits(labels):
                 ticks, labels = colorbar_ticks(lo, hi, inverse, count=2)
                 if symmetric and lo < 0 < hi and fits(labels + ["0"]):  # keep the zero
                     ticks, labels = [ticks[0], float(np.interp(0.0, inverse(np.linspace(
                         lo, hi, 4001)), np.linspace(lo, hi, 4001))), ticks[1]], \
                         [labels[0], "0", labels[1]]
-            bar = dict(cmap=cmap, clip=(lo, hi), ticks=ticks, ticklabels=labels)
-            if scale == "log":
-                bar["minor"] = log_minor_ticks(lo, hi, inverse)
+            bar = dict(cmap=cmap, clip=(lo, hi), ticks=ticks, ticklabels=labels, minor=minor)
             grid = np.linspace(lo, hi, 4001)  # where each mark's value falls on the bar
             values = inverse(grid)
             bar["marks"] = [float(np.interp(v, values, grid)) for v in marks[k]
@@ -582,6 +711,7 @@ def field_figure(meshes, fields, path, *, label, titles=None, views=("front",), 
             bars.append(bar)
     footer = f"{label} ({SCALES[scale]})"
     panel(images, ncols=min(ncols, len(images)), titles=panel_titles, suptitle=suptitle,
-          colorbars=bars, footer=footer, path=path, fontsize=fontsize)
+          colorbars=None if shared_bar else bars, footer=footer, path=path, fontsize=fontsize,
+          shared_colorbar=bars[0] if shared_bar else None)
     show_in_notebook(path)
     return ranges
