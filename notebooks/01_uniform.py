@@ -183,11 +183,13 @@ def glued_at(V, F, v):
 Vs1, Fs1 = shapes.sphere(radius=1.0, subdivisions=2)
 Vq1, Fq1 = shapes.plane_grid(nx=5, ny=5)
 corner = int(np.argmin(Vq1[:, 0] + Vq1[:, 1]))
-cases = []
+cases, glued_records = [], []
 for name, (V1, F1), v, pieces, per_piece in (
         ("two spheres touching at a vertex", (Vs1, Fs1), 0, 2, 2.0),
         ("two squares touching at a corner", (Vq1, Fq1), corner, 2, 1.0)):
     Vg, Fg = glued_at(V1, F1, v)
+    glued_records.append(results.mesh_record(name.replace(" ", "-"), Vg, Fg,
+                                             source="glued in notebooks/01_uniform.py"))
     defect = curvature.angle_defect(Vg, Fg)
     alone = curvature.angle_defect(V1, F1)[v]
     fans = topology.vertex_fan_counts(Fg, len(Vg))[v]
@@ -241,7 +243,7 @@ uv_clip = colors.clip_range(np.concatenate(rel), percentile=100.0)
 figures.field_figure([(Vs, Fs), (Vs, Fs)], rel, f"{out_dir}/uv_sphere.png",
                      titles=[r"uniform $H_u$ / its mean", r"cotangent $H$ / its mean"],
                      views=["iso"], label="value over its mean", clips=[uv_clip, uv_clip],
-                     ncols=2)
+                     ncols=2, shared_bar=True)
 sphere_result
 
 # %% [markdown]
@@ -425,4 +427,5 @@ results.save(out_dir, {
     "min_statistics_vertices": min_statistics_vertices,
     "percentile": percentile, "percentile_K": percentile_K,
     "tangential": tangential, "claims": claims.summary(),
-}, meshes=[m.record for m in data] + [uv_record] + tangential_records, parameters=params)
+}, meshes=[m.record for m in data] + [uv_record] + tangential_records + glued_records,
+   parameters=params)

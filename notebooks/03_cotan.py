@@ -201,8 +201,11 @@ for m, ratio in list(zip(ratio_meshes, ratio_fields, strict=True))[:3]:
 
 # %%
 sphere_rows = []
+generated = []  # every procedural mesh this notebook measures, recorded in results.json
 for level in sphere_levels:
     V, F = shapes.sphere(radius=1.0, subdivisions=level)
+    generated.append(results.mesh_record(f"icosphere-level{level}", V, F,
+                                         source="meshlap.shapes.sphere"))
     row = {"level": level, "vertices": len(V)}
     for mass in ("voronoi", "barycentric"):
         H = curvature.mean_curvature(V, F, mass=mass)
@@ -308,6 +311,8 @@ def triangle_lattice(k):
 lattice_rows = []
 for k in lattice_sizes:
     Vl, Fl, h = triangle_lattice(k)
+    generated.append(results.mesh_record(f"triangle-lattice-{k}x{k}", Vl, Fl,
+                                         source="sheared meshlap.shapes.plane_grid"))
     bnd = topology.boundary_vertices(Fl, len(Vl))
     half = bnd & (np.bincount(Fl.ravel(), minlength=len(Vl)) == 3)  # half-hexagon rings
     Hl = curvature.mean_curvature(Vl, Fl)
@@ -325,6 +330,8 @@ for level in open_ellipsoid["levels"]:
     Fe = Fe[(Ve[Fe][:, :, 2] < open_ellipsoid["cut_z"]).all(axis=1)]
     used = np.unique(Fe)
     Ve, Fe = Ve[used], np.searchsorted(used, Fe)
+    generated.append(results.mesh_record(f"open-ellipsoid-level{level}", Ve, Fe,
+                                         source="meshlap.shapes.ellipsoid cut at z"))
     H_true, _ = shapes.ellipsoid_curvature(Ve, *ax_)
     bnd = topology.boundary_vertices(Fe, len(Ve))
     He = curvature.mean_curvature(Ve, Fe)
@@ -492,4 +499,4 @@ results.save(out_dir, {
     "columns_vs_agreement": columns_vs_agreement, "coursework_clip5": coursework_clip5,
     "clip5_all": clip5,
     "claims": claims.summary(),
-}, meshes=[m.record for m in data] + [timing_mesh], parameters=params)
+}, meshes=[m.record for m in data] + generated + [timing_mesh], parameters=params)
