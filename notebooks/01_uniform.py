@@ -247,11 +247,11 @@ figures.field_figure([(Vs, Fs), (Vs, Fs)], rel, f"{out_dir}/uv_sphere.png",
 sphere_result
 
 # %% [markdown]
-# On every mesh: the ratio $H_u / (H\,\bar h^2)$, with $H$ the cotangent mean curvature of
-# section 3 and $\bar h^2$ the mean squared length of the edges at the vertex, against the ¼ that
+# On every mesh: the ratio $H_u / (H\,\overline{h^2})$, with $H$ the cotangent mean curvature of
+# section 3 and $\overline{h^2}$ the mean of the squared lengths of the edges at the vertex, against the ¼ that
 # the expansion predicts for a regular patch; the share of $L_u x$ that is tangential (a drift
 # along the surface, which the expansion neglects and irregular one-rings produce); and the
-# correlation $r$ of $\log(H_u/H)$ with $\log \bar h^2$.
+# correlation $r$ of $\log(H_u/H)$ with $\log \overline{h^2}$.
 
 # %%
 # The vertex normal that splits L_u x into normal and tangential parts changes the share: both
@@ -283,7 +283,7 @@ for m in data:
         skipped.append(m.short_name)
         continue
     ratio = Hu[ok] / (Hc[ok] * h2[ok])
-    # the normal part alone, ½|n·L_u x| / (H h̄²): what the expansion says is ¼
+    # the normal part alone, ½|n·L_u x| / (H mean h²): what the expansion says is ¼
     normal_ratio = 0.5 * np.abs(np.einsum("ij,ij->i", Lx[ok], geometry.vertex_normals(m.V, m.F)[ok])) \
         / (Hc[ok] * h2[ok])
     q1, med, q3 = np.percentile(ratio, [25, 50, 75])
@@ -368,7 +368,7 @@ claims.check(all(coursework_clip[k]["K_clipped"] > 0.5 for k in big_K),
              shares={k: coursework_clip[k]["K_clipped"] for k in big_K})
 normal_ratios = [r["normal_ratio_median"] for r in sampling]
 claims.check(all(x < 0.25 for x in normal_ratios),
-             "the median normal part ½|n·L_u x|/(H h̄²) is below the ¼ of a regular patch on "
+             "the median normal part ½|n·L_u x|/(H mean h²) is below the ¼ of a regular patch on "
              "every mesh", ratios=normal_ratios)
 claims.check(sphere_result["cv_uniform_without_polar_rings"] < 0.5 * sphere_result["cv_uniform"]
              and sphere_result["polar_ring_over_mean"] > 1.5,

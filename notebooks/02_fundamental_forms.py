@@ -251,7 +251,7 @@ for col, family in enumerate(FAMILIES):
             ax.loglog(hs, err, style, ms=2.5, lw=1.2, color=colours[area],
                       label=f"{area} areas, {stat.split('_')[0]}")
     axes[0, col].set_title(titles[family], fontsize=8.5)
-    axes[1, col].set_xlabel("mean edge length $h$", fontsize=8)
+    axes[1, col].set_xlabel(r"mean edge length $\bar h$", fontsize=8)
 for ax in axes.ravel():
     ax.set_xticks([0.02, 0.05, 0.1, 0.2, 0.5], ["0.02", "0.05", "0.1", "0.2", "0.5"])
     ax.xaxis.set_minor_formatter(plt.NullFormatter())

@@ -108,7 +108,7 @@ ranges_H = figures.field_figure([data[k] for k in shown], [H_c[k] for k in shown
 # ## Uniform against cotangent
 # The rank correlation measures how much the two agree on *where* the surface is curved,
 # independently of units. The figure shows what neither field alone does: their ratio
-# $H_u/(H\bar h^2)$ at every vertex, $\tfrac14$ on a regular patch.
+# $H_u/(H\,\overline{h^2})$ at every vertex, $\tfrac14$ on a regular patch.
 
 # %%
 rank = lambda x: np.argsort(np.argsort(x))  # noqa: E731
@@ -172,14 +172,14 @@ for m in named(compare):
     ratio_fields.append(Hu / np.maximum(Hc * h2, 1e-300))
 if ratio_meshes:  # the black line on each bar: the 1/4 of a regular patch
     figures.field_figure(ratio_meshes, ratio_fields, f"{out_dir}/uniform_vs_cotan.png",
-                         views=["iso"], label=r"ratio $H_u\,/\,(H\,\bar{h}^2)$",
+                         views=["iso"], label=r"ratio $H_u\,/\,(H\,\overline{h^2})$",
                          percentile=percentile, scale="log", ncols=min(4, len(ratio_meshes)),
                          marks=[0.25])
 agreement
 
 # %% [markdown]
 # The first three compared meshes to turn and zoom: the cotangent $H$ and the ratio
-# $H_u/(H\bar h^2)$, with the colours and ranges of the figures above (the menu at the top left
+# $H_u/(H\,\overline{h^2})$, with the colours and ranges of the figures above (the menu at the top left
 # switches the field).
 
 # %%
@@ -191,7 +191,7 @@ for m, ratio in list(zip(ratio_meshes, ratio_fields, strict=True))[:3]:
     display(view(m.V, m.F, {
         "H (log scale)": dict(values=Hm, scale="log", percentile=percentile,
                               floor=log_floor * float(Hm.max())),
-        "H_u / (H h̄²) (log scale)": dict(values=ratio, scale="log", percentile=percentile)},
+        "H_u / (H mean h²) (log scale)": dict(values=ratio, scale="log", percentile=percentile)},
         views=["iso", "front", "top"], title=m.short_name))
 
 # %% [markdown]
@@ -464,11 +464,11 @@ claims.check(open_rows[-1]["filled_rel_error_max"] < 0.1 < open_rows[-1]["raw_re
 if columns_vs_agreement is not None and not quick:  # the text says it of the course meshes
     claims.check(columns_vs_agreement["Hu_h2"] < -0.5 < columns_vs_agreement["H_h2"]
                  and columns_vs_agreement["Hu_h2_p"] < columns_vs_agreement["H_h2_p"],
-                 "on these meshes the agreement tends to fall as ρ(H_u, h̄²) rises (a "
-                 "tendency, with the permutation p-value stated), and does not follow ρ(H, h̄²)",
+                 "on these meshes the agreement tends to fall as ρ(H_u, mean h²) rises (a "
+                 "tendency, with the permutation p-value stated), and does not follow ρ(H, mean h²)",
                  **columns_vs_agreement)
     claims.check(all(a["spearman_H_h2"] < 0 for a in agreement),
-                 "ρ(H, h̄²) < 0 on every mesh of the agreement table",
+                 "ρ(H, mean h²) < 0 on every mesh of the agreement table",
                  values=[a["spearman_H_h2"] for a in agreement])
 claims.check(open_surface["H_true_cut_min"] < min(r["H_true_boundary_min"] for r in open_rows)
              or open_surface["H_true_cut_max"] < max(r["H_true_boundary_max"] for r in open_rows),

@@ -178,8 +178,9 @@ to #D.uv_sphere.inner_ring_min_over_mean next to the polar rings, as the edges s
 #let skipped = R.results.at("sampling_skipped", default: ())
 @tab-sampling looks at every mesh with at least #D.min_statistics_vertices interior vertices at
 which both values are positive#if skipped.len() > 0 [ (all but #names(skipped), too small for
-statistics)]: the ratio $H_u slash (H macron(h)^2)$, with $H$ the cotangent mean curvature of
-@sec-cotan and $macron(h)^2$ the mean squared length of the edges at the vertex, has a median
+statistics)]: the ratio $H_u slash (H overline(h^2))$, with $H$ the cotangent mean curvature of
+@sec-cotan and $overline(h^2)$ the mean of the squared lengths of the edges at the vertex (a
+mean of squares, not the square of the mean edge length $macron(h)$ of later sections), has a median
 #span(D.sampling_summary.median_min, D.sampling_summary.median_max), against the $1 slash 4$ of
 a regular patch. The median share of $L_u x$ that lies in the tangent plane — the drift — is
 #span(D.sampling_summary.tangential_min, D.sampling_summary.tangential_max) when the tangent
@@ -187,18 +188,18 @@ plane is that of the area-weighted vertex normal (`meshlap.geometry.vertex_norma
 of the umbrella vector does not point along the normal at all]. The share depends on that choice,
 since the vertex normal of a mesh is itself an estimate: the angle-weighted normal gives the
 second value of that column. The normal part alone does not follow the expansion either: its median ratio
-$1/2 |bold(n) dot L_u x| / (H macron(h)^2)$ is
+$1/2 |bold(n) dot L_u x| / (H overline(h^2))$ is
 #span(D.normal_ratio_range.min, D.normal_ratio_range.max), below the $1 slash 4$ of a regular
 patch on every mesh (why it is lower is not measured here). $H_u$ is thus neither $H h^2 slash 4$ nor any fixed multiple of it; most
 of it is drift, and how much depends on how each one-ring is laid out. The CV column shows how
-unevenly each mesh is sampled (the coefficient of variation of $macron(h)^2$ over its vertices);
-the last column gives the Pearson correlation $r$ of $log(H_u slash H)$ with $log macron(h)^2$:
+unevenly each mesh is sampled (the coefficient of variation of $overline(h^2)$ over its vertices);
+the last column gives the Pearson correlation $r$ of $log(H_u slash H)$ with $log overline(h^2)$:
 $r^2$ is the share of the variance of that log-ratio which the local edge length explains.
 
 #figure(placement: auto,
   tbl((auto, auto, auto, auto, auto, auto),
-    ([mesh], [median $H_u slash (H macron(h)^2)$\ (IQR)], [normal part\ alone],
-     [tangential share,\ area / angle $bold(n)$], [CV of $macron(h)^2$], [$r$]),
+    ([mesh], [median $H_u slash (H overline(h^2))$\ (IQR)], [normal part\ alone],
+     [tangential share,\ area / angle $bold(n)$], [CV of $overline(h^2)$], [$r$]),
     ..D.sampling.map(r => (raw(r.name), [#r.ratio_median\ (#r.ratio_q1–#r.ratio_q3)],
       r.normal_ratio_median,
       [#r.tangential_share_median / #r.tangential_share_angle_median], r.h2_cv,
@@ -207,11 +208,11 @@ $r^2$ is the share of the variance of that log-ratio which the local edge length
   caption: [The uniform value against the cotangent mean curvature and the local edge length,
   at interior vertices. A regular valence-6 ring of equilateral triangles gives a ratio of
   $1 slash 4$ and no tangential part; no mesh here is made of such rings, so $1 slash 4$ is a
-  reference, not a prediction. Normal part alone: median of $1/2 |bold(n) dot L_u x| slash (H macron(h)^2)$ (area-weighted
+  reference, not a prediction. Normal part alone: median of $1/2 |bold(n) dot L_u x| slash (H overline(h^2))$ (area-weighted
   $bold(n)$). Tangential share: median of $norm((L_u x)_"tangent") slash norm(L_u x)$, with the
   area-weighted and the angle-weighted vertex normal. CV:
-  coefficient of variation of $macron(h)^2$. $r$: Pearson correlation of $log(H_u slash H)$
-  with $log macron(h)^2$. #made-by("01_uniform")],
+  coefficient of variation of $overline(h^2)$. $r$: Pearson correlation of $log(H_u slash H)$
+  with $log overline(h^2)$. #made-by("01_uniform")],
 ) <tab-sampling>
 
 #let TJ = D.tangential.jittered
@@ -250,7 +251,7 @@ drawn in its Figure 3; its Figure 2, which the sentence cites, is captioned "Gau
 results". The coursework already attributed "some strange
 high values of mean curvature" to the sampling, "because the vertices are not uniform" (Section
 1.3, on its Figure 3); what is new here is the measurement of how: the ratio to
-$H macron(h)^2$ and its spread (@tab-sampling), the share of the umbrella vector that is
+$H overline(h^2)$ and its spread (@tab-sampling), the share of the umbrella vector that is
 tangential drift, and the UV sphere, on which $H_u$ varies #D.uv_sphere.cv_uniform (CV) where
 the curvature is constant. On every irregular sampling tested here this is a property of the
 operator, not of a few bad vertices. The coursework also divided the angle defect

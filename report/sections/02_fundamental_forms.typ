@@ -91,13 +91,13 @@ of the coarser ones and reproduces their ring layouts. The other two are not mad
 whose meshes of two sizes share no vertex, and the same spiral with every vertex moved along the
 surface by up to #P.spiral_jitter spacings (seed #(P.spiral_seed)\; #D.jitter_spread.draws
 draws in all, below), so that its rings stay irregular at every size, as on a scan. @tab-families gives the errors on the finest mesh of each family, with the orders
-(slopes of $log$ error against $log h$, $h$ the mean edge length) fitted over the three finest
-levels.
+(slopes of $log$ error against $log macron(h)$, $macron(h)$ the mesh's mean edge length; "like
+$h^2$" below means like $macron(h)^2$) fitted over the three finest levels.
 
 #nbfig("02_fundamental_forms", "convergence.png",
   [Relative error of the discrete mean (top) and Gaussian (bottom) curvature on ellipsoid meshes
   of growing resolution, for the three families: mean over the vertices (solid), median
-  (dashed) and maximum (dotted), with Voronoi (blue) and barycentric (red) vertex areas; log–log axes, $h$ falling to
+  (dashed) and maximum (dotted), with Voronoi (blue) and barycentric (red) vertex areas; log–log axes, $macron(h)$ falling to
   the right. @tab-families gives the fitted orders.], label: <fig-convergence>)
 
 #figure(placement: auto,
@@ -113,7 +113,8 @@ levels.
   caption: [Relative error of the discrete curvatures on the finest mesh of each family
   (#R.results.convergence.last().vertices vertices; subdivided icosphere, golden spiral, and
   golden spiral jittered by #P.spiral_jitter spacings, seed #P.spiral_seed), and its order: the slope of $log$ error
-  against $log h$ over the three finest levels (2 would be $h^2$, 0 no convergence). On the
+  against $log macron(h)$, $macron(h)$ the mean edge length, over the three finest levels (2 would be
+$macron(h)^2$, 0 no convergence). On the
   golden spiral, whose level-to-level rates alternate, these three-level orders are unreliable;
   the text gives the orders fitted over every level. #made-by("02_fundamental_forms")],
 ) <tab-families>

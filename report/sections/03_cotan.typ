@@ -82,26 +82,27 @@ saturates most vertices of
 #names(skipped))]. Their Spearman rank correlation, which measures whether they agree on
 _where_ the surface is curved whatever their units, lies
 #span(D.agreement_range.min, D.agreement_range.max). The other two columns correlate each value
-with the local squared edge length $macron(h)^2$#if R.results.columns_vs_agreement != none and not R.parameters.quick [. On these #R.results.agreement.len() meshes the agreement tends to be lower where
-$H_u$ follows $macron(h)^2$ more: the rank correlation of $rho(H_u, H)$ with $rho(H_u, macron(h)^2)$ is
+with the local squared edge length $overline(h^2)$ (the mean of the squared lengths of the
+edges at the vertex, as in @sec-uniform)#if R.results.columns_vs_agreement != none and not R.parameters.quick [. On these #R.results.agreement.len() meshes the agreement tends to be lower where
+$H_u$ follows $overline(h^2)$ more: the rank correlation of $rho(H_u, H)$ with $rho(H_u, overline(h^2))$ is
 #D.columns_vs_agreement.Hu_h2 (two-sided #if R.results.columns_vs_agreement.exact [exact] else [Monte Carlo] permutation p-value
 #D.columns_vs_agreement.Hu_h2_p#if R.results.columns_vs_agreement.Hu_h2_p >= 0.05 [, not significant at the 5 % level]), with
-$rho(H, macron(h)^2)$ #D.columns_vs_agreement.H_h2 (p = #D.columns_vs_agreement.H_h2_p).
+$rho(H, overline(h^2))$ #D.columns_vs_agreement.H_h2 (p = #D.columns_vs_agreement.H_h2_p).
 So few meshes support a tendency, not a general law: the operators agree less where $H_u$
 follows the edge length more — where it measures the
 sampling rather than the shape, as the tangential drift of
 @sec-uniform (a median share #span(R1.display.sampling_summary.tangential_min, R1.display.sampling_summary.tangential_max)
 of $L_u x$) would lead one to expect; whether the mesh is sampled densely where it is curved
-($rho(H, macron(h)^2) < 0$, on every mesh here) does not decide it]. @fig-uniform-vs-cotan maps the
+($rho(H, overline(h^2)) < 0$, on every mesh here) does not decide it]. @fig-uniform-vs-cotan maps the
 disagreement#if R.results.compare.len() < R.results.agreement.len() [ on four meshes of
 @tab-agreement, the two where the operators agree least and the two where they agree most (by
 $rho(H_u, H)$): #names(R.results.compare.map(n => raw(n))),] else [ on every mesh of
 @tab-agreement:] the ratio
-$H_u slash (H macron(h)^2)$ of @tab-sampling at every vertex, which would be $1 slash 4$
+$H_u slash (H overline(h^2))$ of @tab-sampling at every vertex, which would be $1 slash 4$
 everywhere on a regular mesh (the black line on each bar).
 
 #nbfig("03_cotan", "uniform_vs_cotan.png",
-  [The ratio $H_u slash (H macron(h)^2)$ of the uniform value to the cotangent mean curvature
+  [The ratio $H_u slash (H overline(h^2))$ of the uniform value to the cotangent mean curvature
   times the local squared edge length, on the meshes of @tab-agreement with the lowest and the
   highest rank correlation $rho(H_u, H)$, on a #scale-note.log,
   each mesh in its own range (the central #D.percentile % of its values). The black line on
@@ -110,10 +111,10 @@ everywhere on a regular mesh (the black line on each bar).
 
 #figure(placement: auto,
   tbl((auto, auto, auto, auto),
-    ([mesh], [$rho(H_u, H)$], [$rho(H_u, macron(h)^2)$], [$rho(H, macron(h)^2)$]),
+    ([mesh], [$rho(H_u, H)$], [$rho(H_u, overline(h^2))$], [$rho(H, overline(h^2))$]),
     ..D.agreement.map(r => (raw(r.name), r.spearman, r.spearman_Hu_h2, r.spearman_H_h2)).flatten()),
   caption: [Spearman rank correlations at interior vertices: of the uniform and cotangent values,
-  and of each with the local squared edge length $macron(h)^2$. #made-by("03_cotan")],
+  and of each with the local squared edge length $overline(h^2)$. #made-by("03_cotan")],
 ) <tab-agreement>
 
 *Vertex areas.* On the unit sphere the choice of $M$ decides whether $H$ converges uniformly
