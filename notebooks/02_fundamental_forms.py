@@ -65,7 +65,7 @@ for key in ("E", "F", "G", "e", "f", "g"):
 
 # %% [markdown]
 # ## Normal curvature at $(a, 0, 0)$
-# $\kappa_n(A,B) = \dfrac{eA^2+2fAB+gB^2}{EA^2+2FAB+GB^2}$ for the tangent $t = A\,x_u + B\,x_v$.
+# $\kappa_n(A,B) = \dfrac{eA^2+2fAB+gB^2}{EA^2+2FAB+GB^2}$ for the tangent $t = A\,p_u + B\,p_v$.
 
 # %%
 kn_expr = surfaces.normal_curvature_symbolic()
@@ -78,9 +78,9 @@ symbolic_ok, (k1, k2)
 
 # %% [markdown]
 # The direction is an angle $\phi$ in the tangent plane measured with the metric:
-# $t = \cos\phi\,x_u/\|x_u\| + \sin\phi\,x_v/\|x_v\|$, i.e. $A = \cos\phi/b$, $B = \sin\phi/c$.
+# $t = \cos\phi\,p_u/\|p_u\| + \sin\phi\,p_v/\|p_v\|$, i.e. $A = \cos\phi/b$, $B = \sin\phi/c$.
 # Euler's theorem then reads $\kappa_n = k_1\cos^2\phi + k_2\sin^2\phi$, with $\phi$ measured from the
-# principal direction of $k_1$ ($x_u$ here). The formula printed in the original coursework's
+# principal direction of $k_1$ ($p_u$ here). The formula printed in the original coursework's
 # appendix differs from it by the factor $1/(bc)$.
 
 # %%

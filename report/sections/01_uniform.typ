@@ -188,7 +188,7 @@ plane is that of the area-weighted vertex normal (`meshlap.geometry.vertex_norma
 of the umbrella vector does not point along the normal at all]. The share depends on that choice,
 since the vertex normal of a mesh is itself an estimate: the angle-weighted normal gives the
 second value of that column. The normal part alone does not follow the expansion either: its median ratio
-$1/2 |bold(n) dot L_u x| / (H overline(h^2))$ is
+$1/2 |bold(n) dot L_u x| slash (H overline(h^2))$ is
 #span(D.normal_ratio_range.min, D.normal_ratio_range.max), below the $1 slash 4$ of a regular
 patch on every mesh (why it is lower is not measured here). $H_u$ is thus neither $H h^2 slash 4$ nor any fixed multiple of it; most
 of it is drift, and how much depends on how each one-ring is laid out. The CV column shows how
