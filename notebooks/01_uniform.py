@@ -316,15 +316,35 @@ for label_, jitter in (("jittered", tangential_jitter), ("plain", 0.0)):
                                            c=axes_[2], jitter=jitter)
         tangential_records.append(results.mesh_record(
             f"ellipsoid-spiral-{label_}-{len(Vt)}", Vt, Ft, source="meshlap surfaces.ellipsoid_spiral"))
-        nt = rings.ellipsoid_frames(Vt, axes_)[0]
+        nt, ut, wt, St = rings.ellipsoid_frames(Vt, axes_)
         Lx = operators.uniform_laplacian(Ft, len(Vt)) @ Vt
         normal_part = np.einsum("ij,ij->i", Lx, nt)
         tangent_part = np.linalg.norm(Lx - normal_part[:, None] * nt, axis=1)
+        # The normal ratio ½|n·L_u x| / (H mean h²) with the exact H and n, and what the
+        # expansion predicts for this ring: each neighbour at the height ½ κ_n(ψ_j) ℓ_j², so
+        # ¼ Σ_j κ_n(ψ_j) ℓ_j² / (H Σ_j ℓ_j²) — ¼ only if the edges' lengths do not depend on
+        # their direction (κ_n ℓ² = tᵀ S t, t the edge in the exact tangent plane).
+        H_exact = shapes.ellipsoid_curvature(Vt, *axes_)[0]
+        h2_t = geometry.vertex_mean_squared_edge_length(Vt, Ft)
+        Et = topology.edges(Ft)
+        ii, jj = np.concatenate([Et[:, 0], Et[:, 1]]), np.concatenate([Et[:, 1], Et[:, 0]])
+        dt = Vt[jj] - Vt[ii]
+        tt = np.stack([np.sum(dt * ut[ii], axis=1), np.sum(dt * wt[ii], axis=1)], -1)
+        tSt = np.einsum("ka,kab,kb->k", tt, St[ii], tt)
+        ratio_exact = 0.5 * np.abs(normal_part) / (H_exact * h2_t)
+        ratio_pred = 0.25 * np.bincount(ii, tSt, len(Vt)) / (
+            H_exact * np.bincount(ii, np.sum(dt**2, axis=1), len(Vt)))
         t_rows.append({"vertices": len(Vt),
                        "mean_edge": float(np.mean(geometry.edge_lengths(Vt, Ft))),
                        "normal_median": float(np.median(np.abs(normal_part))),
                        "tangential_median": float(np.median(tangent_part)),
-                       "share_median": float(np.median(tangent_part / np.linalg.norm(Lx, axis=1)))})
+                       "share_median": float(np.median(tangent_part / np.linalg.norm(Lx, axis=1))),
+                       "normal_ratio_median": float(np.median(ratio_exact)),
+                       "normal_ratio_predicted_median": float(np.median(ratio_pred)),
+                       "normal_ratio_corr_predicted": float(np.corrcoef(ratio_exact,
+                                                                        ratio_pred)[0, 1]),
+                       "normal_ratio_max_abs_minus_predicted": float(
+                           np.max(np.abs(ratio_exact - ratio_pred)))})
     logh = np.log([r["mean_edge"] for r in t_rows])
     tangential[label_] = {
         "rows": t_rows, "jitter": jitter,
@@ -366,6 +386,14 @@ big_K = [k for k, c in coursework_clip.items() if c["K_median_abs"] > 3.0]
 claims.check(all(coursework_clip[k]["K_clipped"] > 0.5 for k in big_K),
              "where the median |K| exceeds 3 the clip saturates most of K",
              shares={k: coursework_clip[k]["K_clipped"] for k in big_K})
+exact_ratios = [r["normal_ratio_median"] for t in tangential.values() for r in t["rows"]]
+finest_t = [t["rows"][-1] for t in tangential.values()]
+claims.check(all(x < 0.25 for x in exact_ratios)
+             and all(r["normal_ratio_corr_predicted"] > 0.99 for r in finest_t),
+             "on the golden-spiral ellipsoids (exact H and n) the median normal ratio is below ¼ "
+             "as well, and the direction-weighted prediction ¼ Σ κ_n ℓ² / (H Σ ℓ²) matches it "
+             "vertex by vertex on the finest meshes (correlation above 0.99)",
+             ratios=exact_ratios, corr=[r["normal_ratio_corr_predicted"] for r in finest_t])
 normal_ratios = [r["normal_ratio_median"] for r in sampling]
 claims.check(all(x < 0.25 for x in normal_ratios),
              "the median normal part ½|n·L_u x|/(H mean h²) is below the ¼ of a regular patch on "

@@ -176,6 +176,11 @@ to #D.uv_sphere.inner_ring_min_over_mean next to the polar rings, as the edges s
   label: <fig-uv-sphere>)
 
 #let skipped = R.results.at("sampling_skipped", default: ())
+// the exact-H normal ratios of the golden-spiral ellipsoids, smallest and largest
+#let NR = R.results.tangential.values().map(t => t.rows.map(r => r.normal_ratio_median)).flatten()
+#let NRD = R.display.tangential.values().map(t => t.rows.map(r => r.normal_ratio_median)).flatten()
+#let nr-lo = NR.position(v => v == calc.min(..NR))
+#let nr-hi = NR.position(v => v == calc.max(..NR))
 @tab-sampling looks at every mesh with at least #D.min_statistics_vertices interior vertices at
 which both values are positive#if skipped.len() > 0 [ (all but #names(skipped), too small for
 statistics)]: the ratio $H_u slash (H overline(h^2))$, with $H$ the cotangent mean curvature of
@@ -190,7 +195,16 @@ since the vertex normal of a mesh is itself an estimate: the angle-weighted norm
 second value of that column. The normal part alone does not follow the expansion either: its median ratio
 $1/2 |bold(n) dot L_u x| slash (H overline(h^2))$ is
 #span(D.normal_ratio_range.min, D.normal_ratio_range.max), below the $1 slash 4$ of a regular
-patch on every mesh (why it is lower is not measured here). $H_u$ is thus neither $H h^2 slash 4$ nor any fixed multiple of it; most
+patch on every mesh. The $1 slash 4$ assumes that an edge's length does not depend on its
+direction: with each neighbour at the height $1/2 kappa_n (psi_j) ell_j^2$, the expansion gives
+$1/4 sum_j kappa_n (psi_j) ell_j^2 slash (H sum_j ell_j^2)$, below $1 slash 4$ where the longer
+edges run along the flatter directions. On the golden-spiral ellipsoids below, with the exact
+$H$ and normal, the median ratio is #span(NRD.at(nr-lo), NRD.at(nr-hi))
+and that prediction matches it vertex by vertex (correlation
+#R.display.tangential.jittered.rows.last().normal_ratio_corr_predicted on the finest jittered
+mesh, #R.display.tangential.plain.rows.last().normal_ratio_corr_predicted on the plain one); on
+the meshes of the table, whose exact curvature is unknown, the same weighting is a likely cause
+of the lower values, not a measured one. $H_u$ is thus neither $H h^2 slash 4$ nor any fixed multiple of it; most
 of it is drift, and how much depends on how each one-ring is laid out. The CV column shows how
 unevenly each mesh is sampled (the coefficient of variation of $overline(h^2)$ over its vertices);
 the last column gives the Pearson correlation $r$ of $log(H_u slash H)$ with $log overline(h^2)$:
