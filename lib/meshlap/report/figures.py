@@ -379,8 +379,8 @@ def log_bar_ticks(lo, hi, inverse, *, width_px, char_px, most=5):
     of the values 1, 2 and 5 × 10^k as fit without their labels touching (``char_px`` pixels a
     digit, one digit of air), up to ``most`` labels in all, each chosen where it is farthest
     from the labels already placed. A label that would touch one on the first line goes on a
-    second line under it (its text starts with a newline); the other 1, 2, 5 × 10^k values get
-    unlabelled ticks. Returns ``(positions, labels, minor_positions)``.
+    second line under it (its text starts with a newline), but only while the bar has fewer
+    than three labels; the other 1, 2, 5 × 10^k values get unlabelled ticks. Returns ``(positions, labels, minor_positions)``.
     """
     ends, end_labels = colorbar_ticks(lo, hi, inverse, count=2)
     span = (hi - lo) or 1.0
@@ -408,7 +408,9 @@ def log_bar_ticks(lo, hi, inverse, *, width_px, char_px, most=5):
             a, b = extent(p, label, "center")
             if a < 0 or b > width_px:
                 continue
-            row = 0 if clear(a, b, rows[0]) else 1 if clear(a, b, rows[1]) else None
+            # the second line only while the bar has fewer than three labels
+            row = 0 if clear(a, b, rows[0]) else (
+                1 if len(chosen) < 3 and clear(a, b, rows[1]) else None)
             if row is None:
                 continue
             gap = min(abs(p - q) for q, _ in chosen)
