@@ -42,7 +42,7 @@ __all__ = ["panel", "field_figure", "colorbar_ticks", "bar_label", "log_bar_tick
 
 #: The share of a panel's width its colour bar takes, and the bar labels' size over the titles'.
 BAR_SHARE = 0.88
-TICK_SCALE = 0.85
+TICK_SCALE = 0.9
 
 
 def save_png(path, rgba):
