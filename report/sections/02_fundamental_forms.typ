@@ -53,7 +53,7 @@ substitution, so the notebook's comparison of both on #R.parameters.n_directions
   fundamental forms (solid), from Euler's formula $k_1 cos^2 phi + k_2 sin^2 phi$ (circles, every
   tenth direction) and from the formula in the original coursework's appendix (dashed).
   Dotted lines: the principal curvatures $a slash b^2$ and $a slash c^2$.], width: 80%,
-  label: <fig-kn>)
+  placement: none, label: <fig-kn>)
 
 *The original's appendix.* The coursework's main text (its Section 2, Eq. 20) reaches @eq-kn,
 although its first line writes the quotient with the two forms swapped,
@@ -81,6 +81,12 @@ in every direction; it is right only when $b c = 1$.
 )
 #let fam-names = (icosphere: [icosphere], spiral: [spiral],
   "jittered spiral": [jittered])
+#nbfig("02_fundamental_forms", "convergence.png",
+  [Relative error of the discrete mean (top) and Gaussian (bottom) curvature on ellipsoid meshes
+  of growing resolution, for the three families: mean over the vertices (solid), median
+  (dashed) and maximum (dotted), with Voronoi (blue) and barycentric (red) vertex areas; log–log axes, $macron(h)$ falling to
+  the right. @tab-families gives the fitted orders.], placement: none, label: <fig-convergence>)
+
 We compare, at every vertex, the discrete mean and Gaussian curvature — the cotangent
 $H = 1/2 norm(M^(-1) C x)$ that @sec-cotan derives (@eq-lb) and the angle defect over the
 vertex area of @sec-uniform — with their exact values there (`meshlap.shapes.ellipsoid_curvature`), on three families of ellipsoid meshes with the
@@ -96,41 +102,7 @@ the scans here come at one size each, so this is not measured). @tab-families gi
 (slopes of $log$ error against $log macron(h)$, $macron(h)$ the mesh's mean edge length; "like
 $h^2$" below means like $macron(h)^2$) fitted over the three finest levels.
 
-#nbfig("02_fundamental_forms", "convergence.png",
-  [Relative error of the discrete mean (top) and Gaussian (bottom) curvature on ellipsoid meshes
-  of growing resolution, for the three families: mean over the vertices (solid), median
-  (dashed) and maximum (dotted), with Voronoi (blue) and barycentric (red) vertex areas; log–log axes, $macron(h)$ falling to
-  the right. @tab-families gives the fitted orders.], label: <fig-convergence>)
 
-#figure(placement: auto,
-  tbl((auto, auto, auto, auto, auto, auto, auto, auto),
-    ([family], [estimator], [mean error], [order], [median error], [order], [largest error], [order]),
-    ..("icosphere", "spiral", "jittered spiral").map(f => est.enumerate().map(((i, e)) => (
-      if i == 0 { fam-names.at(f) } else { [] }, e.last(),
-      FD.at(f).finest.at(e.first()).mean_rel, FD.at(f).slopes.at(e.first() + " (mean_rel)"),
-      FD.at(f).finest.at(e.first()).median_rel, FD.at(f).slopes.at(e.first() + " (median_rel)"),
-      FD.at(f).finest.at(e.first()).max_rel, FD.at(f).slopes.at(e.first() + " (max_rel)"),
-    ))).flatten(),
-  ),
-  caption: [Relative error of the discrete curvatures on the finest mesh of each family
-  (#R.results.convergence.last().vertices vertices; subdivided icosphere, golden spiral, and
-  golden spiral jittered by #P.spiral_jitter spacings, seed #P.spiral_seed), and its order: the slope of $log$ error
-  against $log macron(h)$, $macron(h)$ the mean edge length, over the three finest levels (2 would be
-$macron(h)^2$, 0 no convergence). On the
-  golden spiral, whose level-to-level rates alternate, these three-level orders are unreliable;
-  the text gives the orders fitted over every level. #made-by("02_fundamental_forms")],
-) <tab-families>
-
-#nbfig("02_fundamental_forms", "ellipsoid_error.png",
-  [Relative error of the cotangent mean curvature (Voronoi areas) on the ellipsoid mesh of level
-  #R.parameters.error_level (#R.results.convergence.find(r => r.level == R.parameters.error_level).vertices
-  vertices; its vertices off by more than #D.threshold_percent % are the same
-  #R.results.convergence.find(r => r.level == R.parameters.error_level).H_vertices_above_threshold
-  as at every finer level), seen from $+z$ ("front", $y$ up), $+y$ ("top") and $+x$ ("right",
-  where $(a, 0, 0)$ faces the camera), on a #scale-note.linear that saturates at
-  #D.threshold_percent % (one colour bar for the three views). The largest errors sit on a few
-  isolated vertices; the faint lines are the seams.],
-  width: 90%, label: <fig-ellipsoid-error>)
 
 *Icospheres.* The _mean_ error over the vertices falls at orders
 #span(D.mean_slope_range.min, D.mean_slope_range.max): a halving of $h$ divides the mean error
@@ -167,6 +139,29 @@ sits at $(#D.worst.vertex.join(", "))$; @fig-ellipsoid-error shows where they li
 
 
 
+#figure(placement: none,
+  tbl((auto, auto, auto, auto, auto, auto, auto, auto),
+    ([family], [estimator], [mean error], [order], [median error], [order], [largest error], [order]),
+    ..("icosphere", "spiral", "jittered spiral").map(f => est.enumerate().map(((i, e)) => (
+      if i == 0 { fam-names.at(f) } else { [] }, e.last(),
+      FD.at(f).finest.at(e.first()).mean_rel, FD.at(f).slopes.at(e.first() + " (mean_rel)"),
+      FD.at(f).finest.at(e.first()).median_rel, FD.at(f).slopes.at(e.first() + " (median_rel)"),
+      FD.at(f).finest.at(e.first()).max_rel, FD.at(f).slopes.at(e.first() + " (max_rel)"),
+    ))).flatten(),
+  ),
+  caption: [Relative error of the discrete curvatures on the finest mesh of each family
+  (#R.results.convergence.last().vertices vertices; subdivided icosphere, golden spiral, and
+  golden spiral jittered by #P.spiral_jitter spacings, seed #P.spiral_seed), and its order: the slope of $log$ error
+  against $log macron(h)$, $macron(h)$ the mean edge length, over the three finest levels (2 would be
+$macron(h)^2$, 0 no convergence). On the
+  golden spiral, whose level-to-level rates alternate, these three-level orders are unreliable;
+  the text gives the orders fitted over every level. #made-by("02_fundamental_forms")],
+) <tab-families>
+
+
+
+
+
 #let SF = R.results.spiral_full
 #let JS = D.jitter_spread
 *Meshes not made by subdivision.* On the golden spiral the largest error stalls as well, at
@@ -186,6 +181,17 @@ mean error falls: over #JS.draws draws of the jitter its order is
 levels), and the mean error of $H$ at the finest level is
 #span(JS.H_mean_rel.min, JS.H_mean_rel.max). The stall is therefore not an artefact of one
 nested family; the paragraph "Why the largest error stalls" below shows what it follows from.
+
+#nbfig("02_fundamental_forms", "ellipsoid_error.png",
+  [Relative error of the cotangent mean curvature (Voronoi areas) on the ellipsoid mesh of level
+  #R.parameters.error_level (#R.results.convergence.find(r => r.level == R.parameters.error_level).vertices
+  vertices; its vertices off by more than #D.threshold_percent % are the same
+  #R.results.convergence.find(r => r.level == R.parameters.error_level).H_vertices_above_threshold
+  as at every finer level), seen from $+z$ ("front", $y$ up), $+y$ ("top") and $+x$ ("right",
+  where $(a, 0, 0)$ faces the camera), on a #scale-note.linear that saturates at
+  #D.threshold_percent % (one colour bar for the three views). The largest errors sit on a few
+  isolated vertices; the faint lines are the seams.],
+  width: 90%, placement: none, label: <fig-ellipsoid-error>)
 
 *Which vertex area.* Voronoi areas give the lower largest error, for $H$ and for $K$, on all
 three families, and the lower mean error on both spiral families (on the golden spiral
