@@ -197,8 +197,8 @@ $1/4 sum_j kappa_n (psi_j) ell_j^2 slash (H sum_j ell_j^2)$, below $1 slash 4$ w
 edges run along the flatter directions. On the golden-spiral ellipsoids below, with the exact
 $H$ and normal, the median ratio is #span(NRD.at(nr-lo), NRD.at(nr-hi))
 and that prediction matches it vertex by vertex (correlation
-#R.display.tangential.jittered.rows.last().normal_ratio_corr_predicted on the finest jittered
-mesh, #R.display.tangential.plain.rows.last().normal_ratio_corr_predicted on the plain one); on
+#pair(R.display.tangential.jittered.rows.last().normal_ratio_corr_predicted, R.display.tangential.plain.rows.last().normal_ratio_corr_predicted)
+on the finest jittered and plain meshes); on
 the meshes of the table, whose exact curvature is unknown, the same weighting is a likely cause
 of the lower values, not a measured one. $H_u$ is thus neither $H h^2 slash 4$ nor any fixed multiple of it; most
 of it is drift, and how much depends on how each one-ring is laid out. The CV column shows how
