@@ -35,9 +35,9 @@ from meshlap.report.render import render
 from meshlap.report.results import format_number
 from meshlap.validation import validate
 
-__all__ = ["panel", "field_figure", "colorbar_ticks", "bar_label", "log_bar_ticks", "crop_around", "view_towards",
-           "min_font_points", "save_png", "save_figure", "show_in_notebook", "join_grids",
-           "side_by_side"]
+__all__ = ["panel", "field_figure", "colorbar_ticks", "bar_label", "log_bar_ticks", "crop_around",
+           "view_towards", "min_font_points", "save_png", "save_figure", "show_in_notebook",
+           "join_grids", "side_by_side"]
 
 
 #: The share of a panel's width its colour bar takes, and the bar labels' size over the titles'.
@@ -380,7 +380,8 @@ def log_bar_ticks(lo, hi, inverse, *, width_px, char_px, most=5):
     digit, one digit of air), up to ``most`` labels in all, each chosen where it is farthest
     from the labels already placed. A label that would touch one on the first line goes on a
     second line under it (its text starts with a newline), but only while the bar has fewer
-    than three labels; the other 1, 2, 5 × 10^k values get unlabelled ticks. Returns ``(positions, labels, minor_positions)``.
+    than three labels; the other 1, 2, 5 × 10^k values get unlabelled ticks.
+    Returns ``(positions, labels, minor_positions)``.
     """
     ends, end_labels = colorbar_ticks(lo, hi, inverse, count=2)
     span = (hi - lo) or 1.0

@@ -196,23 +196,19 @@ def reading_order(reader, images, *, margins_cm=(2.2, 2.4)):
         marks += [(im.bottom_pt + im.height_pt, "image", "") for im in images if im.page == k]
         marks.sort(key=lambda m: -m[0])
         run = []
-
-        def flush():
-            captions = [_CAPTION.match(t) for kind, t in run if kind == "small"]
-            names = [f"{c.group(1)} {c.group(2)}" for c in captions if c]
-            if names or any(kind == "image" for kind, _ in run):
-                items.append((k, "float", ", ".join(names) or "an image"))
-            else:
-                items.extend((k, "body", t) for _, t in run)
-            run.clear()
-
-        for _, kind, text in marks:
+        for _, kind, text in marks + [(None, "end", "")]:
             if kind in ("small", "image"):
                 run.append((kind, text))
                 continue
-            flush()
-            items.append((k, kind, text))
-        flush()
+            captions = [_CAPTION.match(t) for what, t in run if what == "small"]
+            names = [f"{c.group(1)} {c.group(2)}" for c in captions if c]
+            if names or any(what == "image" for what, _ in run):
+                items.append((k, "float", ", ".join(names) or "an image"))
+            else:
+                items.extend((k, "body", t) for _, t in run)
+            run = []
+            if kind != "end":
+                items.append((k, kind, text))
     return items
 
 
