@@ -12,13 +12,6 @@
 // per 4 cm of height: choose fewer meshes or views rather than a taller figure), name the
 // colour scale in the caption (#scale-note); report.typ flushes pending floats before the
 // bibliography (#place.flush()), so no figure can land after it.
-// A float (placement: auto) sits at the top or bottom of a page, where the text around it
-// usually runs on mid-sentence: the reader meets the figure inside a sentence (the layout
-// check prints these as notes, meshlap.report.layout.cut_sentences). Sections 1-3 therefore
-// set their figures and tables in the flow (placement: none) at a paragraph's end, chosen so
-// that no page is left more than a fifth empty (a figure that does not fit where it is called
-// moves to the next page and leaves the rest of this one blank); when the text before a
-// figure changes, check that the figure still fits where it is.
 // `width` is a share of the text block (16.6 cm); a field_figure PNG prints its smallest label
 // at 7 pt or more at 100 % with four panels a row — narrower widths need fewer columns.
 #let nbfig(nb, file, caption, width: 100%, label: none, placement: auto) = [

@@ -27,8 +27,7 @@ synthetic meshes (levels, semi-axes, jitter, seeds) and the library versions.
 matrix $C$ is symmetric and negative semi-definite, with rows summing to zero; $M$ is the diagonal
 (lumped) mass matrix of vertex areas, and $L = M^(-1) C$ is the pointwise Laplace–Beltrami
 operator, so that $L x = -2 H bold(n)$ for the vertex positions $x$ and the outward unit normal
-$bold(n)$. $macron(h)$ is a mesh's mean edge length; at a vertex, $overline(h^2)$ is the mean of
-the squared lengths of its edges. @tab-conventions compares this with three common libraries.
+$bold(n)$. @tab-conventions compares this with three common libraries.
 
 #figure(
   tbl((auto, auto, auto, auto), align: left,

@@ -51,7 +51,7 @@ $chi' = chi + sum_i (k_i - 1)$.
   centroids of its faces (a third of each face). Right: a boundary vertex on a bent boundary, whose
   faces fill less than half a turn; its defect $pi - sum_j theta_j$ is the boundary's turning
   angle there (zero only where the boundary is straight).], width: 70%,
-  placement: none, label: <fig-cells>)
+  label: <fig-cells>)
 
 == Implementation
 
@@ -87,7 +87,7 @@ this section.
 #nbfig("01_uniform", "uniform_mean_curvature.png",
   [The uniform value $H_u = 1/2 norm(L_u x)$ (a length, not a curvature) on a #scale-note.log,
   each mesh in its own range (the central #D.percentile % of its values) with its own colour
-  bar.], placement: none, label: <fig-uniform-H>)
+  bar.], label: <fig-uniform-H>)
 
 #let open-meshes = R.results.meshes.filter(r => r.boundary_edges > 0).map(r => r.name)
 #let pinched-rows = R.results.pinched
@@ -116,7 +116,7 @@ $pi slash 2$ each (the one-fan rule, $2 pi - b pi slash 2 - sum theta$, gives
 #GC.last().one_fan_rule). The tests add the bowtie of two triangles and the camel's pinched
 vertex split by hand. Accuracy is measured against exact curvature in @sec-forms.
 
-#figure(placement: none,
+#figure(placement: auto,
   tbl((auto, auto, auto, auto, auto, auto, auto, auto),
     ([mesh], [vertices], [faces], [boundary\ edges], [pinched\ vertices], [$chi$], [$chi'$],
      [$|sum Theta - 2 pi chi'|$]),
@@ -150,7 +150,7 @@ with $|K| < s$, take the colours between the black lines.
   (boundary vertices green), blue negative, red positive, on an #scale-note.asinh: linear
   between the black lines at $plus.minus s$ on each bar, $s$ the mesh's median $|K|$ (given in
   the text). Each range is symmetric about zero, up to the #D.percentile_K\th percentile of
-  the mesh's $|K|$.], placement: none, label: <fig-gauss-K>)
+  the mesh's $|K|$.], label: <fig-gauss-K>)
 
 
 
@@ -169,19 +169,16 @@ poles and those two rings the coefficient of variation is
 $H_u$ per ring falls from #D.uv_sphere.inner_ring_max_over_mean times the mean at the equator
 to #D.uv_sphere.inner_ring_min_over_mean next to the polar rings, as the edges shorten.
 
-
+#nbfig("01_uniform", "uv_sphere.png",
+  [A UV sphere, whose true mean curvature is constant. Left: $H_u$, right: the cotangent $H$ of
+  @sec-cotan, each divided by its mean and shown on one common #scale-note.linear (one bar for both).], width: 60%,
+  label: <fig-uv-sphere>)
 
 #let skipped = R.results.at("sampling_skipped", default: ())
-// the exact-H normal ratios of the golden-spiral ellipsoids, smallest and largest
-#let NR = R.results.tangential.values().map(t => t.rows.map(r => r.normal_ratio_median)).flatten()
-#let NRD = R.display.tangential.values().map(t => t.rows.map(r => r.normal_ratio_median)).flatten()
-#let nr-lo = NR.position(v => v == calc.min(..NR))
-#let nr-hi = NR.position(v => v == calc.max(..NR))
 @tab-sampling looks at every mesh with at least #D.min_statistics_vertices interior vertices at
 which both values are positive#if skipped.len() > 0 [ (all but #names(skipped), too small for
 statistics)]: the ratio $H_u slash (H overline(h^2))$, with $H$ the cotangent mean curvature of
-@sec-cotan and $overline(h^2)$ the mean of the squared lengths of the edges at the vertex (a
-mean of squares, not the square of the mean edge length $macron(h)$ of later sections), has a median
+@sec-cotan and $overline(h^2)$ the mean squared length of the edges at the vertex, has a median
 #span(D.sampling_summary.median_min, D.sampling_summary.median_max), against the $1 slash 4$ of
 a regular patch. The median share of $L_u x$ that lies in the tangent plane — the drift — is
 #span(D.sampling_summary.tangential_min, D.sampling_summary.tangential_max) when the tangent
@@ -189,34 +186,19 @@ plane is that of the area-weighted vertex normal (`meshlap.geometry.vertex_norma
 of the umbrella vector does not point along the normal at all]. The share depends on that choice,
 since the vertex normal of a mesh is itself an estimate: the angle-weighted normal gives the
 second value of that column. The normal part alone does not follow the expansion either: its median ratio
-$1/2 |bold(n) dot L_u x| slash (H overline(h^2))$ is
+$1/2 |bold(n) dot L_u x| / (H overline(h^2))$ is
 #span(D.normal_ratio_range.min, D.normal_ratio_range.max), below the $1 slash 4$ of a regular
-patch on every mesh. The $1 slash 4$ assumes that an edge's length does not depend on its
-direction: with each neighbour at the height $1/2 kappa_n (psi_j) ell_j^2$, the expansion gives
-$1/4 sum_j kappa_n (psi_j) ell_j^2 slash (H sum_j ell_j^2)$, below $1 slash 4$ where the longer
-edges run along the flatter directions. On the golden-spiral ellipsoids below, with the exact
-$H$ and normal, the median ratio is #span(NRD.at(nr-lo), NRD.at(nr-hi))
-and that prediction matches it vertex by vertex (correlation
-#pair(R.display.tangential.jittered.rows.last().normal_ratio_corr_predicted, R.display.tangential.plain.rows.last().normal_ratio_corr_predicted)
-on the finest jittered and plain meshes); on
-the meshes of the table, whose exact curvature is unknown, the same weighting is a likely cause
-of the lower values, not a measured one. $H_u$ is thus neither $H h^2 slash 4$ nor any fixed multiple of it; most
+patch on every mesh (why it is lower is not measured here). $H_u$ is thus neither $H h^2 slash 4$ nor any fixed multiple of it; most
 of it is drift, and how much depends on how each one-ring is laid out. The CV column shows how
 unevenly each mesh is sampled (the coefficient of variation of $overline(h^2)$ over its vertices);
 the last column gives the Pearson correlation $r$ of $log(H_u slash H)$ with $log overline(h^2)$:
 $r^2$ is the share of the variance of that log-ratio which the local edge length explains.
 
-#nbfig("01_uniform", "uv_sphere.png",
-  [A UV sphere, whose true mean curvature is constant. Left: $H_u$, right: the cotangent $H$ of
-  @sec-cotan, each divided by its mean and shown on one common #scale-note.linear (one colour bar for
-  both).], width: 60%,
-  placement: none, label: <fig-uv-sphere>)
-
-#figure(placement: none,
+#figure(placement: auto,
   tbl((auto, auto, auto, auto, auto, auto),
     ([mesh], [median $H_u slash (H overline(h^2))$\ (IQR)], [normal part\ alone],
      [tangential share,\ area / angle $bold(n)$], [CV of $overline(h^2)$], [$r$]),
-    ..D.sampling.map(r => (raw(r.name), [#r.ratio_median (#r.ratio_q1–#r.ratio_q3)],
+    ..D.sampling.map(r => (raw(r.name), [#r.ratio_median\ (#r.ratio_q1–#r.ratio_q3)],
       r.normal_ratio_median,
       [#r.tangential_share_median / #r.tangential_share_angle_median], r.h2_cv,
       r.corr_log_ratio_log_h2)).flatten(),
@@ -245,8 +227,6 @@ normal part falls at order #TJ.normal_slope and the median tangential part at or
 like $h^2$ (orders #TP.normal_slope and #TP.tangential_slope), and the share stays
 #span(R.display.tangential.plain.rows.map(r => r.share_median).sorted().first(), R.display.tangential.plain.rows.map(r => r.share_median).sorted().last()): rings that tend to lattice rings on a curved surface keep a tangential part of the
 same order as the normal one, so "no tangential part" belongs to the equilateral ring alone.
-
-
 
 
 == Where this differs from the original <sec-uniform-differs>

@@ -11,37 +11,36 @@ The ellipsoid with semi-axes $a, b, c$ is parametrised by
 $ p(u, v) = (a cos u sin v, space b sin u sin v, space c cos v), quad u in [0, 2 pi), space v in [0, pi]. $ <eq-ellipsoid>
 (The coursework's main text has "$u in [0, 2 pi), v in [0, pi)$" (its Section 2), which leaves
 out the pole $v = pi$; its appendix has $v in [0, pi]$, as here.) We follow the notation of do Carmo @docarmo1976.
-Its tangent vectors are (written $p_u$, $p_v$ rather than do Carmo's $x_u$, $x_v$, since $x$ is
-the vertex positions elsewhere)
-$ p_u = (-a sin u sin v, space b cos u sin v, space 0), quad
-  p_v = (a cos u cos v, space b sin u cos v, space -c sin v), $
+Its tangent vectors are
+$ x_u = (-a sin u sin v, space b cos u sin v, space 0), quad
+  x_v = (a cos u cos v, space b sin u cos v, space -c sin v), $
 and the first fundamental form $I = mat(E, F; F, G)$ has
-$ E = p_u dot p_u = (a^2 sin^2 u + b^2 cos^2 u) sin^2 v, quad
-  F = p_u dot p_v = (b^2 - a^2) sin u cos u sin v cos v, $
-$ G = p_v dot p_v = (a^2 cos^2 u + b^2 sin^2 u) cos^2 v + c^2 sin^2 v. $
-With $p_u times p_v = -sin v thin (b c cos u sin v, space a c sin u sin v, space a b cos v)$,
+$ E = x_u dot x_u = (a^2 sin^2 u + b^2 cos^2 u) sin^2 v, quad
+  F = x_u dot x_v = (b^2 - a^2) sin u cos u sin v cos v, $
+$ G = x_v dot x_v = (a^2 cos^2 u + b^2 sin^2 u) cos^2 v + c^2 sin^2 v. $
+With $x_u times x_v = -sin v thin (b c cos u sin v, space a c sin u sin v, space a b cos v)$,
 a vector pointing _into_ the ellipsoid for $v in (0, pi)$, we take
-$bold(n) = (p_u times p_v) slash norm(p_u times p_v)$ as the coursework did: the normal points
+$bold(n) = (x_u times x_v) slash norm(x_u times x_v)$ as the coursework did: the normal points
 towards the centres of curvature, so a surface bending towards it has positive normal curvature
 (the outward normal would flip the sign of the second form, not its magnitude). The second fundamental form $I I = mat(e, f; f, g)$,
-$e = p_(u u) dot bold(n)$, $f = p_(u v) dot bold(n)$, $g = p_(v v) dot bold(n)$, is then
-$ e = (a b c sin^3 v) / norm(p_u times p_v), quad f = 0, quad g = (a b c sin v) / norm(p_u times p_v). $
+$e = x_(u u) dot bold(n)$, $f = x_(u v) dot bold(n)$, $g = x_(v v) dot bold(n)$, is then
+$ e = (a b c sin^3 v) / norm(x_u times x_v), quad f = 0, quad g = (a b c sin v) / norm(x_u times x_v). $
 `meshlap.surfaces.ellipsoid_fundamental_forms` derives all six coefficients with sympy
 (differentiation, cross product, simplification) rather than copying them; the notebook prints
 them, and the tests compare them with the closed forms above.
 
-*At the point $(a, 0, 0)$*, i.e. $u = 0$, $v = pi slash 2$: $p_u = (0, b, 0)$,
-$p_v = (0, 0, -c)$, $norm(p_u times p_v) = b c$, so $E = b^2$, $F = 0$, $G = c^2$ and
-$e = g = a$, $f = 0$. For a tangent $t = A p_u + B p_v$ the normal curvature is
+*At the point $(a, 0, 0)$*, i.e. $u = 0$, $v = pi slash 2$: $x_u = (0, b, 0)$,
+$x_v = (0, 0, -c)$, $norm(x_u times x_v) = b c$, so $E = b^2$, $F = 0$, $G = c^2$ and
+$e = g = a$, $f = 0$. For a tangent $t = A x_u + B x_v$ the normal curvature is
 $ kappa_n (A, B) = (e A^2 + 2 f A B + g B^2) / (E A^2 + 2 F A B + G B^2)
   = (a (A^2 + B^2)) / (b^2 A^2 + c^2 B^2). $ <eq-kn>
-Both forms are diagonal there, so $p_u$ and $p_v$ are the principal directions, with principal
+Both forms are diagonal there, so $x_u$ and $x_v$ are the principal directions, with principal
 curvatures $k_1 = e slash E = a slash b^2$ and $k_2 = g slash G = a slash c^2$ — for
 $(a, b, c) = (#N.a, #N.b, #N.c)$, $k_1 = #N.k1$ and $k_2 = #N.k2$ (here $k_1 < k_2$: the
-indices follow the directions $p_u$, $p_v$, not the size, whereas the coursework calls $k_1$,
+indices follow the directions $x_u$, $x_v$, not the size, whereas the coursework calls $k_1$,
 $k_2$ "the maximum and minimum values of this curvature", its Section 1.3; where the order
 matters below we write $k_min$, $k_max$). Writing the direction as an
-angle $phi$ measured in the tangent plane from the principal direction $p_u$ of $k_1$,
+angle $phi$ measured in the tangent plane from the principal direction $x_u$ of $k_1$,
 $A = cos phi slash b$, $B = sin phi slash c$, @eq-kn
 becomes Euler's formula $kappa_n = k_1 cos^2 phi + k_2 sin^2 phi$ — an identity after the
 substitution, so the notebook's comparison of both on #R.parameters.n_directions directions
@@ -53,7 +52,7 @@ substitution, so the notebook's comparison of both on #R.parameters.n_directions
   fundamental forms (solid), from Euler's formula $k_1 cos^2 phi + k_2 sin^2 phi$ (circles, every
   tenth direction) and from the formula in the original coursework's appendix (dashed).
   Dotted lines: the principal curvatures $a slash b^2$ and $a slash c^2$.], width: 80%,
-  placement: none, label: <fig-kn>)
+  label: <fig-kn>)
 
 *The original's appendix.* The coursework's main text (its Section 2, Eq. 20) reaches @eq-kn,
 although its first line writes the quotient with the two forms swapped,
@@ -81,12 +80,6 @@ in every direction; it is right only when $b c = 1$.
 )
 #let fam-names = (icosphere: [icosphere], spiral: [spiral],
   "jittered spiral": [jittered])
-#nbfig("02_fundamental_forms", "convergence.png",
-  [Relative error of the discrete mean (top) and Gaussian (bottom) curvature on ellipsoid meshes
-  of growing resolution, for the three families: mean over the vertices (solid), median
-  (dashed) and maximum (dotted), with Voronoi (blue) and barycentric (red) vertex areas; log–log axes, $macron(h)$ falling to
-  the right. @tab-families gives the fitted orders.], placement: none, label: <fig-convergence>)
-
 We compare, at every vertex, the discrete mean and Gaussian curvature — the cotangent
 $H = 1/2 norm(M^(-1) C x)$ that @sec-cotan derives (@eq-lb) and the angle defect over the
 vertex area of @sec-uniform — with their exact values there (`meshlap.shapes.ellipsoid_curvature`), on three families of ellipsoid meshes with the
@@ -97,12 +90,44 @@ of the coarser ones and reproduces their ring layouts. The other two are not mad
 (`meshlap.surfaces.ellipsoid_spiral`): vertices on a golden spiral joined by their convex hull,
 whose meshes of two sizes share no vertex, and the same spiral with every vertex moved along the
 surface by up to #P.spiral_jitter spacings (seed #(P.spiral_seed)\; #D.jitter_spread.draws
-draws in all, below), so that its rings stay irregular at every size (as we assume a scan's do;
-the scans here come at one size each, so this is not measured). @tab-families gives the errors on the finest mesh of each family, with the orders
-(slopes of $log$ error against $log macron(h)$, $macron(h)$ the mesh's mean edge length; "like
-$h^2$" below means like $macron(h)^2$) fitted over the three finest levels.
+draws in all, below), so that its rings stay irregular at every size, as on a scan. @tab-families gives the errors on the finest mesh of each family, with the orders
+(slopes of $log$ error against $log h$, $h$ the mean edge length) fitted over the three finest
+levels.
 
+#nbfig("02_fundamental_forms", "convergence.png",
+  [Relative error of the discrete mean (top) and Gaussian (bottom) curvature on ellipsoid meshes
+  of growing resolution, for the three families: mean over the vertices (solid), median
+  (dashed) and maximum (dotted), with Voronoi (blue) and barycentric (red) vertex areas; log–log axes, $h$ falling to
+  the right. @tab-families gives the fitted orders.], label: <fig-convergence>)
 
+#figure(placement: auto,
+  tbl((auto, auto, auto, auto, auto, auto, auto, auto),
+    ([family], [estimator], [mean error], [order], [median error], [order], [largest error], [order]),
+    ..("icosphere", "spiral", "jittered spiral").map(f => est.enumerate().map(((i, e)) => (
+      if i == 0 { fam-names.at(f) } else { [] }, e.last(),
+      FD.at(f).finest.at(e.first()).mean_rel, FD.at(f).slopes.at(e.first() + " (mean_rel)"),
+      FD.at(f).finest.at(e.first()).median_rel, FD.at(f).slopes.at(e.first() + " (median_rel)"),
+      FD.at(f).finest.at(e.first()).max_rel, FD.at(f).slopes.at(e.first() + " (max_rel)"),
+    ))).flatten(),
+  ),
+  caption: [Relative error of the discrete curvatures on the finest mesh of each family
+  (#R.results.convergence.last().vertices vertices; subdivided icosphere, golden spiral, and
+  golden spiral jittered by #P.spiral_jitter spacings, seed #P.spiral_seed), and its order: the slope of $log$ error
+  against $log h$ over the three finest levels (2 would be $h^2$, 0 no convergence). On the
+  golden spiral, whose level-to-level rates alternate, these three-level orders are unreliable;
+  the text gives the orders fitted over every level. #made-by("02_fundamental_forms")],
+) <tab-families>
+
+#nbfig("02_fundamental_forms", "ellipsoid_error.png",
+  [Relative error of the cotangent mean curvature (Voronoi areas) on the ellipsoid mesh of level
+  #R.parameters.error_level (#R.results.convergence.find(r => r.level == R.parameters.error_level).vertices
+  vertices; its vertices off by more than #D.threshold_percent % are the same
+  #R.results.convergence.find(r => r.level == R.parameters.error_level).H_vertices_above_threshold
+  as at every finer level), seen from $+z$ ("front", $y$ up), $+y$ ("top") and $+x$ ("right",
+  where $(a, 0, 0)$ faces the camera), on a #scale-note.linear that saturates at
+  #D.threshold_percent % (one colour bar for the three views). The largest errors sit on a few
+  isolated vertices; the faint lines are the seams.],
+  width: 90%, label: <fig-ellipsoid-error>)
 
 *Icospheres.* The _mean_ error over the vertices falls at orders
 #span(D.mean_slope_range.min, D.mean_slope_range.max): a halving of $h$ divides the mean error
@@ -139,29 +164,6 @@ sits at $(#D.worst.vertex.join(", "))$; @fig-ellipsoid-error shows where they li
 
 
 
-#figure(placement: none,
-  tbl((auto, auto, auto, auto, auto, auto, auto, auto),
-    ([family], [estimator], [mean error], [order], [median error], [order], [largest error], [order]),
-    ..("icosphere", "spiral", "jittered spiral").map(f => est.enumerate().map(((i, e)) => (
-      if i == 0 { fam-names.at(f) } else { [] }, e.last(),
-      FD.at(f).finest.at(e.first()).mean_rel, FD.at(f).slopes.at(e.first() + " (mean_rel)"),
-      FD.at(f).finest.at(e.first()).median_rel, FD.at(f).slopes.at(e.first() + " (median_rel)"),
-      FD.at(f).finest.at(e.first()).max_rel, FD.at(f).slopes.at(e.first() + " (max_rel)"),
-    ))).flatten(),
-  ),
-  caption: [Relative error of the discrete curvatures on the finest mesh of each family
-  (#R.results.convergence.last().vertices vertices; subdivided icosphere, golden spiral, and
-  golden spiral jittered by #P.spiral_jitter spacings, seed #P.spiral_seed), and its order: the slope of $log$ error
-  against $log macron(h)$, $macron(h)$ the mean edge length, over the three finest levels (2 would be
-$macron(h)^2$, 0 no convergence). On the
-  golden spiral, whose level-to-level rates alternate, these three-level orders are unreliable;
-  the text gives the orders fitted over every level. #made-by("02_fundamental_forms")],
-) <tab-families>
-
-
-
-
-
 #let SF = R.results.spiral_full
 #let JS = D.jitter_spread
 *Meshes not made by subdivision.* On the golden spiral the largest error stalls as well, at
@@ -181,17 +183,6 @@ mean error falls: over #JS.draws draws of the jitter its order is
 levels), and the mean error of $H$ at the finest level is
 #span(JS.H_mean_rel.min, JS.H_mean_rel.max). The stall is therefore not an artefact of one
 nested family; the paragraph "Why the largest error stalls" below shows what it follows from.
-
-#nbfig("02_fundamental_forms", "ellipsoid_error.png",
-  [Relative error of the cotangent mean curvature (Voronoi areas) on the ellipsoid mesh of level
-  #R.parameters.error_level (#R.results.convergence.find(r => r.level == R.parameters.error_level).vertices
-  vertices; its vertices off by more than #D.threshold_percent % are the same
-  #R.results.convergence.find(r => r.level == R.parameters.error_level).H_vertices_above_threshold
-  as at every finer level), seen from $+z$ ("front", $y$ up), $+y$ ("top") and $+x$ ("right",
-  where $(a, 0, 0)$ faces the camera), on a #scale-note.linear that saturates at
-  #D.threshold_percent % (one colour bar for the three views). The largest errors sit on a few
-  isolated vertices; the faint lines are the seams.],
-  width: 90%, placement: none, label: <fig-ellipsoid-error>)
 
 *Which vertex area.* Voronoi areas give the lower largest error, for $H$ and for $K$, on all
 three families, and the lower mean error on both spiral families (on the golden spiral

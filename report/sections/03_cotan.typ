@@ -26,7 +26,11 @@ adjacent triangle, as in the coursework) with the mixed Voronoi cell of @meyer20
 the true Voronoi region inside non-obtuse triangles and falls back to half / a quarter of an
 obtuse triangle's area (@fig-weights, right).
 
-
+#nbfig("03_cotan", "weights.png",
+  [Left: the angles $alpha$ and $beta$ opposite the edge $i j$ that weight it in @eq-cot.
+  Right: one obtuse triangle split among its three corners by barycentric cells (a third each)
+  and by the mixed Voronoi cells of @meyer2003 (the circumcentre lies outside, so the obtuse
+  corner takes half and the others a quarter each).], width: 90%, label: <fig-weights>)
 
 == Implementation <sec-cotan-impl>
 
@@ -50,12 +54,6 @@ weights), the assembled $C$ has rows summing to at most #D.operator_checks.row_s
 mesh collection and is #if R.results.operator_checks.asymmetry_max == 0 [exactly symmetric] else [symmetric to
 #D.operator_checks.asymmetry_max].
 
-#nbfig("03_cotan", "weights.png",
-  [Left: the angles $alpha$ and $beta$ opposite the edge $i j$ that weight it in @eq-cot.
-  Right: one obtuse triangle split among its three corners by barycentric cells (a third each)
-  and by the mixed Voronoi cells of @meyer2003 (the circumcentre lies outside, so the obtuse
-  corner takes half and the others a quarter each).], width: 90%, placement: none, label: <fig-weights>)
-
 == Experiments
 
 #let left = R.results.at("H_left_out", default: ())
@@ -72,7 +70,11 @@ saturates most vertices of
 #names(R.results.coursework_clip5.keys().map(n => raw(n))) (fractions
 #names(D.coursework_clip5.values().map(v => [#v])) of their vertices).]
 
-
+#nbfig("03_cotan", "cotan_mean_curvature.png",
+  [Cotangent mean curvature $H = 1/2 norm(M^(-1) C x)$ with Voronoi areas, on a
+  #scale-note.log, each mesh in its own range (the central #D.percentile % of its
+  values).#if "lilium_s" in R.results.open_meshes [ The bright rim of `lilium_s` is the boundary
+  artefact of @sec-boundary (the cows' holes are out of view).]], label: <fig-cotan-H>)
 
 #let skipped = R.results.at("agreement_skipped", default: ())
 @tab-agreement compares the two operators on every mesh with at least
@@ -80,8 +82,7 @@ saturates most vertices of
 #names(skipped))]. Their Spearman rank correlation, which measures whether they agree on
 _where_ the surface is curved whatever their units, lies
 #span(D.agreement_range.min, D.agreement_range.max). The other two columns correlate each value
-with the local squared edge length $overline(h^2)$ (the mean of the squared lengths of the
-edges at the vertex, as in @sec-uniform)#if R.results.columns_vs_agreement != none and not R.parameters.quick [. On these #R.results.agreement.len() meshes the agreement tends to be lower where
+with the local squared edge length $overline(h^2)$#if R.results.columns_vs_agreement != none and not R.parameters.quick [. On these #R.results.agreement.len() meshes the agreement tends to be lower where
 $H_u$ follows $overline(h^2)$ more: the rank correlation of $rho(H_u, H)$ with $rho(H_u, overline(h^2))$ is
 #D.columns_vs_agreement.Hu_h2 (two-sided #if R.results.columns_vs_agreement.exact [exact] else [Monte Carlo] permutation p-value
 #D.columns_vs_agreement.Hu_h2_p#if R.results.columns_vs_agreement.Hu_h2_p >= 0.05 [, not significant at the 5 % level]), with
@@ -99,21 +100,15 @@ $rho(H_u, H)$): #names(R.results.compare.map(n => raw(n))),] else [ on every mes
 $H_u slash (H overline(h^2))$ of @tab-sampling at every vertex, which would be $1 slash 4$
 everywhere on a regular mesh (the black line on each bar).
 
-#nbfig("03_cotan", "cotan_mean_curvature.png",
-  [Cotangent mean curvature $H = 1/2 norm(M^(-1) C x)$ with Voronoi areas, on a
-  #scale-note.log, each mesh in its own range (the central #D.percentile % of its
-  values).#if "lilium_s" in R.results.open_meshes [ The bright rim of `lilium_s` is the boundary
-  artefact of @sec-boundary (the cows' holes are out of view).]], placement: none, label: <fig-cotan-H>)
-
 #nbfig("03_cotan", "uniform_vs_cotan.png",
   [The ratio $H_u slash (H overline(h^2))$ of the uniform value to the cotangent mean curvature
   times the local squared edge length, on the meshes of @tab-agreement with the lowest and the
   highest rank correlation $rho(H_u, H)$, on a #scale-note.log,
   each mesh in its own range (the central #D.percentile % of its values). The black line on
   each bar marks $1 slash 4$, the value of a regular valence-6 patch.],
-  placement: none, label: <fig-uniform-vs-cotan>)
+  label: <fig-uniform-vs-cotan>)
 
-#figure(placement: none,
+#figure(placement: auto,
   tbl((auto, auto, auto, auto),
     ([mesh], [$rho(H_u, H)$], [$rho(H_u, overline(h^2))$], [$rho(H, overline(h^2))$]),
     ..D.agreement.map(r => (raw(r.name), r.spearman, r.spearman_Hu_h2, r.spearman_H_h2)).flatten()),
@@ -137,7 +132,7 @@ This, and the lower largest error on every family of ellipsoid meshes (@tab-fami
 `meshlap` uses Voronoi areas by default in every function that takes `mass=`; on the
 icosphere ellipsoids they do not give the lower _mean_ error of $K$ (@sec-forms).
 
-#figure(placement: none,
+#figure(placement: auto,
   tbl((auto, auto, auto, auto, auto, auto),
     ([level], [vertices], [$H$ Voronoi], [$H$ barycentric], [$K$ Voronoi], [$K$ barycentric]),
     ..D.sphere.map(r => (r.level, r.vertices, r.voronoi.H_max_rel, r.barycentric.H_max_rel,
@@ -159,7 +154,7 @@ one of them the median boundary value exceeds the interior median#if R.parameter
 cows a small hole competes with genuinely curved parts.] The last column gives the same rank
 after the treatment below.
 
-#figure(placement: none,
+#figure(placement: auto,
   tbl((auto, auto, auto, auto, auto, auto, auto),
     ([mesh], [boundary\ vertices], [median $H$\ boundary], [max $H$\ boundary],
      [median $H$\ interior], [median rank\ raw (%)], [median rank\ filled (%)]),
@@ -222,7 +217,7 @@ $h$, not a measurement of it; where a feature reaches the boundary it is smoothe
   #D.percentile\th percentile of the mesh's interior values#if R.results.flat_interior_H_max.len() > 0 [
   (round-off, so on the axis, on the flat #names(R.results.flat_interior_H_max.keys().map(n => raw(n))))].
   The boundary vertices cover too little of a rendered mesh for a colour map to show them.],
-  placement: none, label: <fig-boundary>)
+  label: <fig-boundary>)
 
 == Where this differs from the original <sec-cotan-differs>
 

@@ -261,12 +261,7 @@ against #E0.explicit.features.sharp\; @fig-gains draws the gains).] else [@fig-g
   [Left: the gain of a mode against $y = lambda_s mu$ after equal time $#E0.T_over_stable lambda_s$,
   for the fixed-operator runs of @tab-equal and the heat flow $e^(-#GC.t y)$ they approximate
   (logarithmic axes, the gain cut at $10^(-20)$). Right: the share of each mesh's modes below $y$, counted
-  by inertia.], placement: none, label: <fig-gains>)
-
-#nbfig("06_implicit", "equal_smoothing.png",
-  [#c0.short at equal diffusion time: explicit, implicit in one and in ten steps (fixed
-  operator), ten refreshed steps, and Taubin's filter (pair #tl(0)) at the same step count.],
-  width: 70%, placement: none, label: <fig-equal>)
+  by inertia.], label: <fig-gains>)
 
 
 
@@ -302,10 +297,13 @@ rad)] else [ and leaves a similar mean dihedral angle (#E0.at(TL.at(0)).dihedral
 #E0.explicit.dihedral)]. On #o0.short, with no sliver, only #S1.at(y0) of the modes lie below
 $y =$ #y0.
 
-
+#nbfig("06_implicit", "equal_smoothing.png",
+  [#c0.short at equal diffusion time: explicit, implicit in one and in ten steps (fixed
+  operator), ten refreshed steps, and Taubin's filter (pair #tl(0)) at the same step count.],
+  width: 70%, label: <fig-equal>)
 
 #figure(
-  placement: none,
+  placement: top,
   tbl((auto, auto, auto, auto, auto, auto, auto, auto),
     ([mesh], [method], [dihedral], [flat], [sharp], [size], [from explicit ($macron(h)$)],
      [CPU (s)]),
