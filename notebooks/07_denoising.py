@@ -265,7 +265,8 @@ for n in data:
             table.append(row)
 statuses = [o["status"][t] for o in oracle.values() for t in ("surface_rms", "normal")]
 search = {"optima": len(statuses), "interior": statuses.count("interior"),
-          "plateau": statuses.count("plateau"), "bound": statuses.count("bound"),
+          "plateau": statuses.count("plateau"), "domain": statuses.count("domain"),
+          "bound": statuses.count("bound"),
           "evaluations": int(sum(o["evaluations"] for o in oracle.values())),
           "bounds": sorted({(k, s, short[n], d) for (n, s, d, k), o in oracle.items()
                             for t in ("surface_rms", "normal") if o["status"][t] == "bound"})}
@@ -692,6 +693,21 @@ for (n, _s, _d, k), o in oracle.items():
                 bounds[key]["meshes"].add(short[n])
 headline["bounds"] = [{"where": k, "count": v["count"], "meshes": sorted(v["meshes"])}
                       for k, v in sorted(bounds.items(), key=lambda kv: -kv[1]["count"])]
+# the optima at the end of a parameter's domain (an optimum of the method, nothing lies past it)
+domains = {}
+for (n, _s, _d, k), o in oracle.items():
+    for t in ("surface_rms", "normal"):
+        if o["status"][t] != "domain" or k == "spectral":
+            continue
+        for a in tuning.SPACES[k]:
+            v = o["best"][t][a.name]
+            if (v == a.lo and -1 in a.domain) or (v == a.hi and 1 in a.domain):
+                key = f"{labels[k]}: {units[a.name]} = {fmt(v)}"
+                domains.setdefault(key, {"count": 0, "meshes": set()})
+                domains[key]["count"] += 1
+                domains[key]["meshes"].add(short[n])
+headline["domains"] = [{"where": k, "count": v["count"], "meshes": sorted(v["meshes"])}
+                       for k, v in sorted(domains.items(), key=lambda kv: -kv[1]["count"])]
 headline["cutoff_beats_heat"] = sum(r["spectral"]["surface"]["mean"] < r["heat"]["surface"][
     "mean"] for r in table)
 headline["implicit_worse_normals"] = sum(r["implicit"]["normal"]["mean"] > r["heat"]["normal"][
@@ -800,9 +816,9 @@ hits = sum(b["count"] for b in headline["bounds"])
 headline["bound_hits"] = hits
 headline["bound_double"] = hits - search["bound"]
 at_value = {}
-for (n, _s, _d, k), o in oracle.items():
+for (_n, _s, _d, k), o in oracle.items():
     for t in ("surface_rms", "normal"):
-        if o["status"][t] == "bound" or k == "spectral":
+        if o["status"][t] in ("bound", "domain") or k == "spectral":
             continue
         for a in tuning.SPACES[k]:
             if o["best"][t][a.name] in (a.lo, a.hi):

@@ -80,3 +80,37 @@ def test_axis_widening_stops_at_its_bounds():
     assert a.widen([1, 2, 4, 6], 1) is None
     b = tuning.Axis("t", (0.1, 1.0), 1e-3, 10.0, ratio=4.0)
     assert b.widen([0.1, 1.0], -1) == pytest.approx(0.025) and b.widen([1.0, 4.0], 1) == 10.0
+
+
+def test_a_best_point_at_the_end_of_its_domain_is_classed_so_not_as_a_bound():
+    # a metric that falls towards the axis's high end: with that end the parameter's domain, the
+    # search stops there and calls it "domain"; without, "bound" (still improving, cut off)
+    def measure(P):
+        x = float(P[0, 0])
+        return {"surface_rms": 10.0 - x, "normal": 10.0 - x}
+
+    V = np.zeros((3, 3))
+    F = np.array([[0, 1, 2]])
+
+    def line(method, V, F, outer, values, lbar, *, context=None, need=None):
+        for v in values:
+            P = V.copy()
+            P[0, 0] = v
+            yield v, P
+
+    for domain, expected in (((1,), "domain"), ((), "bound")):
+        axis = tuning.Axis("k", (1, 2, 4), 1, 8, integer=True, domain=domain)
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setitem(tuning.SPACES, "explicit", (axis,))
+            mp.setattr(tuning, "line", line)
+            r = tuning.search("explicit", V, F, measure, 1.0)
+        assert r.best["surface_rms"] == {"k": 8}
+        assert r.interior["surface_rms"] == expected
+
+
+def test_sun_threshold_reaches_minus_one_and_the_filters_iterations_their_bound():
+    sun = dict((a.name, a) for a in tuning.SPACES["sun2007"])
+    assert 1.0 - sun["1-T"].hi == -1.0 and 1 in sun["1-T"].domain
+    for k in ("sun2007", "bilateral", "guided"):
+        it = [a for a in tuning.SPACES[k] if a.name == "normal_iterations"][0]
+        assert it.hi == tuning.ITERATIONS_MAX and not it.domain

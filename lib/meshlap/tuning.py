@@ -42,8 +42,8 @@ from meshlap.spectral import eigenbasis
 from meshlap.validation import validate
 from meshlap.vertex_update import fit_vertices
 
-__all__ = ["Axis", "SPACES", "Search", "search", "parameters", "line", "spectral_basis",
-           "noisy_copy", "run", "tune", "evaluate", "timed"]
+__all__ = ["Axis", "SPACES", "ITERATIONS_MAX", "Search", "search", "parameters", "line",
+           "spectral_basis", "noisy_copy", "run", "tune", "evaluate", "timed"]
 
 
 #: A best point at the edge of its range is on a plateau (not widened further) when its metric
@@ -53,8 +53,12 @@ PLATEAU = 0.005
 
 @dataclass(frozen=True)
 class Axis:
-    """One searched parameter: its initial grid (log-spaced), its hard bounds, and the factor
-    one widening step moves past the grid's end."""
+    """One searched parameter: its initial grid (log-spaced), its hard bounds, the factor one
+    widening step moves past the grid's end, and the sides (−1 low, +1 high) whose hard bound
+    is the end of the parameter's own domain (``domain``): no value lies past it, so a best
+    point there is an optimum of the method, not a limit of the search (Sun et al.'s
+    threshold at −1, every neighbour counted; the cut-off's ``k`` at one or at every
+    eigenvector)."""
 
     name: str
     grid: tuple
@@ -62,6 +66,7 @@ class Axis:
     hi: float
     integer: bool = False
     ratio: float = 2.0
+    domain: tuple = ()
 
     def widen(self, values, side):
         """The next value past ``values``' low (``side`` −1) or high (+1) end, or None at a
@@ -81,6 +86,12 @@ def _geom(lo, hi, n, integer=False):
     return tuple(sorted({int(round(v)) for v in g})) if integer else tuple(float(v) for v in g)
 
 
+#: The most normal iterations the filters' search may reach. On flat faces each further
+#: iteration still brings the normals closer to the faces' own (the filters' fixed point
+#: there is the clean face), so the box's optima lie far out: a bound of 128 held most of
+#: them.
+ITERATIONS_MAX = 1024
+
 #: The searched parameters of every method, the line (cheap) axis last. ``t`` and ``lam``
 #: are over ``l̄²``; ``1-T`` is one minus Sun et al.'s threshold; ``k`` is the number of
 #: eigenvectors (its upper bound, the vertex count, is applied per mesh).
@@ -91,12 +102,12 @@ SPACES = {
     "taubin": (Axis("k_pb", _geom(0.01, 0.1, 3), 1e-3, 1.5, ratio=3.0),
                Axis("iterations", _geom(4, 128, 6, True), 1, 4096, True)),
     "spectral": (Axis("k", (), 1, math.inf, True, ratio=1.6),),
-    "sun2007": (Axis("1-T", _geom(0.1, 0.6, 3), 1e-3, 1.9, ratio=1.8),
-                Axis("normal_iterations", _geom(2, 64, 6, True), 1, 128, True)),
+    "sun2007": (Axis("1-T", _geom(0.1, 0.6, 3), 1e-3, 2.0, ratio=1.8, domain=(1,)),
+                Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True)),
     "bilateral": (Axis("sigma_s", _geom(0.2, 0.5, 3), 0.01, 4.0, ratio=1.4),
-                  Axis("normal_iterations", _geom(2, 64, 6, True), 1, 128, True)),
+                  Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True)),
     "guided": (Axis("sigma_s", _geom(0.2, 0.5, 3), 0.01, 4.0, ratio=1.4),
-               Axis("normal_iterations", _geom(2, 64, 6, True), 1, 128, True)),
+               Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True)),
 }
 
 
@@ -244,6 +255,10 @@ def _line(method, V, F, outer, values, lbar, context, need):
                                       neighbours=nb, tangential=fixed["tangential"])
 
 
+#: The search's classes of a best point, from the best kept to the least.
+_SEVERITY = ("interior", "plateau", "domain", "bound")
+
+
 @dataclass
 class Search:
     """The outcome of :func:`search` on one noisy copy.
@@ -260,8 +275,10 @@ class Search:
     interior : dict
         Target metric -> "interior" (its best point is inside the evaluated range on every
         axis), "plateau" (it sits at an edge where the last grid step changed the metric by
-        less than :data:`PLATEAU`: widening further would not change the result) or "bound"
-        (at a hard bound of an axis while still improving).
+        less than :data:`PLATEAU`: widening further would not change the result), "domain"
+        (at the end of a parameter's domain, :attr:`Axis.domain`: an optimum, there is no
+        value beyond) or "bound" (at a hard bound of an axis while still improving, or out of
+        widening rounds). With several axes at an edge, the last of these that applies.
     rounds : int
         Widening rounds run.
     """
@@ -312,7 +329,8 @@ def search(method, V, F, measure, lbar, *, targets=("surface_rms", "normal"), ma
     if method == "spectral":
         top = n if n <= DENSE else SPECTRAL_CAP
         grid = spectral_grid or _geom(8, max(min(n // 4, top), 9), 10, True)
-        axes = [Axis("k", tuple(grid), 1, top, True, ratio=1.6)]
+        axes = [Axis("k", tuple(grid), 1, top, True, ratio=1.6,
+                     domain=(-1, 1) if top == n else (-1,))]
     context = {} if context is None else context
     values = [list(a.grid) for a in axes]
     done = {}
@@ -354,10 +372,12 @@ def search(method, V, F, measure, lbar, *, targets=("surface_rms", "normal"), ma
                         values[i] = sorted(set(values[i]) | {nxt})
                         grown = True
                     else:
-                        # on a plateau (the last grid step gained less than PLATEAU) or at
-                        # a hard bound (or out of rounds)
-                        mark = "plateau" if gain <= PLATEAU else "bound"
-                        status[t] = mark if status[t] != "bound" else "bound"
+                        # on a plateau (the last grid step gained less than PLATEAU), at the
+                        # end of the parameter's domain, or at a hard bound (or out of rounds)
+                        at_domain = side in a.domain and end == (a.lo if side < 0 else a.hi)
+                        mark = ("plateau" if gain <= PLATEAU else
+                                "domain" if at_domain and nxt is None else "bound")
+                        status[t] = max(status[t], mark, key=_SEVERITY.index)
         if not grown:
             break
         rounds += 1
@@ -397,8 +417,8 @@ def tune(method, V, F, truth, *, targets=("surface_rms", "normal"), context=None
     Returns
     -------
     dict
-        ``best`` (target -> point), ``status`` (target -> "interior", "plateau" or "bound"),
-        ``errors`` (target -> the errors at its best point), ``evaluations``, ``rounds``,
+        ``best`` (target -> point), ``status`` (target -> "interior", "plateau", "domain" or
+        "bound"), ``errors`` (target -> the errors at its best point), ``evaluations``, ``rounds``,
         ``axes`` and ``grid`` (every evaluated point with its targets' values).
     """
     r = search(method, V, F, truth.errors, truth.lbar, targets=targets, context=context)

@@ -122,10 +122,12 @@ evaluated on a grid (log-spaced; the iteration counts are one run stopped at eac
 each result measured; for each of the two metrics, wherever its best value sits on the edge of a
 range, that range is widened by one grid step and the new points evaluated, until the best is
 inside, or the last step gained less than #D.plateau_percent % (a plateau: more would not
-change the result), or a hard bound is reached. Of the
+change the result), or the end of the parameter's own domain is reached (Sun et al.’s threshold at
+$T = -1$, where every neighbour counts: no value lies beyond, so the best point there is an
+optimum of the method), or a hard bound is reached. Of the
 #S.optima optima (#N.table.len() copies × #methods.len() methods × 2 metrics), #S.interior are
-interior, #S.plateau on a plateau and #S.bound at a hard bound (#S.evaluations evaluations in
-all). Each of the two optima is then run on every held-out copy; the tables give the mean and
+interior, #S.plateau on a plateau, #S.domain at the end of a domain and #S.bound at a hard bound
+(#S.evaluations evaluations in all). Each of the two optima is then run on every held-out copy; the tables give the mean and
 standard deviation over those #N.held_out.len() copies, and a method is marked best only where
 its range over them lies below every other method's.
 
@@ -353,10 +355,12 @@ values: #HD.bound_double optima sit at two bounds)] are #names(HD.bounds.map(b =
 #names(HD.bound_value_not_bound.map(b => [#b.count optima with #b.where])) sit at a bound value
 but were classed as a plateau]. These are not optima: where a filter's iterations reach the #NI
 allowed, more filtering would still help (a planar side of the box), and its numbers in the
-tables are what the bound lets it reach; where Sun et al.’s threshold reaches the
-lowest searched, $T = #TLO$, every neighbour counts with a weight $(n_i dot n_j - T)^2$ that
-still favours similar normals — at these noise levels its hard threshold costs more than it
-keeps.
+tables are what the bound lets it reach.
+]#if N.search.domain > 0 [
+The #S.domain optima at the end of a domain are #names(HD.domains.map(b => [#b.count with
+#b.where (#names(b.meshes.map(pretty)))])): at $T = #TLO$ every neighbour counts, with a weight
+$(n_i dot n_j - T)^2$ that still favours similar normals — on these copies Sun et al.’s hard
+threshold costs more than it keeps.
 ]
 
 == The original's experiment <sec-denoise-original>
