@@ -798,6 +798,11 @@ for mesh in smooth_meshes:
         h[f"taubin_overlap_{key}"] = [where(r) for r in rows
                                       if not (r[f"best_{key}"] == "taubin"
                                               and r[f"clear_{key}"])]
+    # where another method has the lower mean: which, and whether its range clears Taubin's
+    h["taubin_not_best"] = [{"direction": r["direction"], "level": r["level"], "metric": key,
+                             "method": labels[r[f"best_{key}"]], "clear": r[f"clear_{key}"]}
+                            for r in rows for key in ("surface", "normal")
+                            if r[f"best_{key}"] != "taubin"]
     h["overlap_levels_surface"] = sorted({x["level"] for x in h["taubin_overlap_surface"]})
     h["clear_levels_surface"] = sorted({r["level"] for r in rows} - set(
         h["overlap_levels_surface"]))
@@ -855,10 +860,10 @@ if "box" in creased:
                  exceptions=headline["meshes"]["box"]["not_filter_best"])
 for mesh in smooth_meshes:
     rows = [r for r in table if r["mesh"] == mesh]
-    claims.check(all(r["best_surface"] == "taubin" and r["best_normal"] == "taubin"
-                     for r in rows),
-                 "on the smooth mesh Taubin's filter is the best method in both metrics at "
-                 "every level", mesh=mesh)
+    claims.check(not any(x["clear"] for x in headline["meshes"][mesh]["taubin_not_best"]),
+                 "on the smooth mesh no method is clearly better than Taubin's filter at any "
+                 "level: where another has the lower mean, the ranges overlap", mesh=mesh,
+                 exceptions=headline["meshes"][mesh]["taubin_not_best"])
 claims.check(headline["explicit_heat_diff_percent"] < 10,
              "explicit smoothing run for a time t and the exact heat kernel at t agree within "
              "10 %", percent=headline["explicit_heat_diff_percent"])

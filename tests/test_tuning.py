@@ -108,9 +108,9 @@ def test_a_best_point_at_the_end_of_its_domain_is_classed_so_not_as_a_bound():
         assert r.interior["surface_rms"] == expected
 
 
-def test_sun_threshold_reaches_minus_one_and_the_filters_iterations_their_bound():
+def test_sun_threshold_reaches_minus_one_and_the_filters_iterations_their_bounds():
     sun = dict((a.name, a) for a in tuning.SPACES["sun2007"])
     assert 1.0 - sun["1-T"].hi == -1.0 and 1 in sun["1-T"].domain
     for k in ("sun2007", "bilateral", "guided"):
         it = [a for a in tuning.SPACES[k] if a.name == "normal_iterations"][0]
-        assert it.hi == tuning.ITERATIONS_MAX and not it.domain
+        assert it.hi == tuning.ITERATIONS_MAX and it.domain == (-1,)  # one iteration, no fewer

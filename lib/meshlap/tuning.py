@@ -57,8 +57,8 @@ class Axis:
     widening step moves past the grid's end, and the sides (−1 low, +1 high) whose hard bound
     is the end of the parameter's own domain (``domain``): no value lies past it, so a best
     point there is an optimum of the method, not a limit of the search (Sun et al.'s
-    threshold at −1, every neighbour counted; the cut-off's ``k`` at one or at every
-    eigenvector)."""
+    threshold at −1, every neighbour counted; one iteration; the cut-off's ``k`` at one or at
+    every eigenvector)."""
 
     name: str
     grid: tuple
@@ -100,14 +100,17 @@ SPACES = {
     "explicit": (Axis("t", _geom(0.1, 10.0, 6), 1e-4, 1e4, ratio=2.5),),
     "heat": (Axis("t", _geom(0.1, 10.0, 6), 1e-4, 1e4, ratio=2.5),),
     "taubin": (Axis("k_pb", _geom(0.01, 0.1, 3), 1e-3, 1.5, ratio=3.0),
-               Axis("iterations", _geom(4, 128, 6, True), 1, 4096, True)),
+               Axis("iterations", _geom(4, 128, 6, True), 1, 4096, True, domain=(-1,))),
     "spectral": (Axis("k", (), 1, math.inf, True, ratio=1.6),),
     "sun2007": (Axis("1-T", _geom(0.1, 0.6, 3), 1e-3, 2.0, ratio=1.8, domain=(1,)),
-                Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True)),
+                Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True,
+                     domain=(-1,))),
     "bilateral": (Axis("sigma_s", _geom(0.2, 0.5, 3), 0.01, 4.0, ratio=1.4),
-                  Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True)),
+                  Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True,
+                       domain=(-1,))),
     "guided": (Axis("sigma_s", _geom(0.2, 0.5, 3), 0.01, 4.0, ratio=1.4),
-               Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True)),
+               Axis("normal_iterations", _geom(2, 64, 6, True), 1, ITERATIONS_MAX, True,
+                    domain=(-1,))),
 }
 
 

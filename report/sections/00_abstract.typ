@@ -30,7 +30,10 @@
   #upto(calc.min(..meshes7.map(m => N7.meshes.at(m).vertices)), calc.max(..meshes7.map(m => N7.meshes.at(m).vertices))) vertices and
   #N7.held_out.len() held-out seeds. #if smooth7.len() > 0 [On the one smooth mesh, a coarse
   regular #names(smooth7), Taubin's filter has the lowest mean error of #N7.methods.len() methods
-  in both metrics at every level, its range clear of the others' in normal error in
+  #let T7 = N7.headline.meshes.at(smooth7.first())
+  #if T7.taubin_not_best.len() == 0 [in both metrics at every level] else [in
+  #(T7.taubin_best_surface + T7.taubin_best_normal) of the #(2 * T7.rows) row–metric pairs
+  (where not, no other is clearly better)], its range clear of the others' in normal error in
   #H7.meshes.at(smooth7.first()).taubin_clear_normal and in surface RMS in
   #H7.meshes.at(smooth7.first()).taubin_clear_surface of the #H7.meshes.at(smooth7.first()).rows
   rows. ]#if meshes7.contains("box") [On the creased box a normal filter has the lowest mean

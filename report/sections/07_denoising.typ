@@ -122,9 +122,9 @@ evaluated on a grid (log-spaced; the iteration counts are one run stopped at eac
 each result measured; for each of the two metrics, wherever its best value sits on the edge of a
 range, that range is widened by one grid step and the new points evaluated, until the best is
 inside, or the last step gained less than #D.plateau_percent % (a plateau: more would not
-change the result), or the end of the parameter's own domain is reached (Sun et al.’s threshold at
-$T = -1$, where every neighbour counts: no value lies beyond, so the best point there is an
-optimum of the method), or a hard bound is reached. Of the
+change the result), or the end of the parameter's own domain is reached (a single iteration, or Sun et al.’s
+threshold at $T = -1$, where every neighbour counts: no value lies beyond, so the best point
+there is an optimum of the method), or a hard bound is reached. Of the
 #S.optima optima (#N.table.len() copies × #methods.len() methods × 2 metrics), #S.interior are
 interior, #S.plateau on a plateau, #S.domain at the end of a domain and #S.bound at a hard bound
 (#S.evaluations evaluations in all). Each of the two optima is then run on every held-out copy; the tables give the mean and
@@ -261,12 +261,16 @@ error] under #where-(g)])).]
 #let vr(k) = span(VT.at(k).min, VT.at(k).max, same: "")
 *A smooth shape* — one: the torus, a coarse and regularly sampled #TP.nu × #TP.nv grid of
 #D.meshes.torus.vertices vertices whose normal turns by about $2 pi slash #TP.nv$ from one edge
-to the next. On it Taubin's filter has the lowest mean at every level in both metrics; its range
-lies below every other method's in normal error in #M("torus").taubin_clear_normal of the
+to the next. On it Taubin's filter has the lowest mean in surface RMS in
+#M("torus").taubin_best_surface and in normal error in #M("torus").taubin_best_normal of the
+#M("torus").rows rows#if M("torus").taubin_not_best.len() > 0 [ (elsewhere
+#names(M("torus").taubin_not_best.map(x => [#x.method in #(if x.metric == "normal" [normal
+error] else [surface RMS]) at #x.level $macron(l)$, #x.direction])), with ranges that overlap
+Taubin's)]; its range lies below every other method's in normal error in #M("torus").taubin_clear_normal of the
 #M("torus").rows rows and in surface RMS in #M("torus").taubin_clear_surface#if M("torus").overlap_levels_surface.len() > 0 [ (another method's
 range overlaps it at #names(M("torus").overlap_levels_surface.map(x => [#x])) $macron(l)$ in
-one direction or both)], and its normal error is at least #M("torus").taubin_margin.normal times
-smaller than the runner-up's. It shrinks the tube less than the diffusion flows: at its surface
+one direction or both)]#if HN.meshes.torus.taubin_margin.normal > 1 [, and its normal error is at
+least #M("torus").taubin_margin.normal times smaller than the runner-up's]. It shrinks the tube less than the diffusion flows: at its surface
 oracle its volume is #vr("taubin") of the clean torus's over the #M("torus").rows rows, against
 #vr("explicit") for explicit smoothing and #vr("heat") for the heat kernel, each of whose steps
 damps every mode while a pair $lambda|mu$ keeps the lowest ones (gain 1 at $k = 0$ and
@@ -358,9 +362,9 @@ allowed, more filtering would still help (a planar side of the box), and its num
 tables are what the bound lets it reach.
 ]#if N.search.domain > 0 [
 The #S.domain optima at the end of a domain are #names(HD.domains.map(b => [#b.count with
-#b.where (#names(b.meshes.map(pretty)))])): at $T = #TLO$ every neighbour counts, with a weight
-$(n_i dot n_j - T)^2$ that still favours similar normals — on these copies Sun et al.’s hard
-threshold costs more than it keeps.
+#b.where (#names(b.meshes.map(pretty)))]))#if HD.domains.any(b => b.where.contains("T")) [: at
+$T = #TLO$ every neighbour counts, with a weight $(n_i dot n_j - T)^2$ that still favours
+similar normals — on these copies Sun et al.’s hard threshold costs more than it keeps].
 ]
 
 == The original's experiment <sec-denoise-original>

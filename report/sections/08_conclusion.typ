@@ -68,7 +68,10 @@ removes the rounding of features.
 #upto(calc.min(..meshes7.map(m => N7.meshes.at(m).vertices)), calc.max(..meshes7.map(m => N7.meshes.at(m).vertices))) vertices and #N7.held_out.len() held-out
 seeds. #if smooth7.len() > 0 [On the one smooth mesh, a coarse, regularly sampled
 #names(smooth7), best as Taubin's filter, which has the lowest mean error of the
-#N7.methods.len() methods in both metrics at every level, its range clear of every other's in
+#N7.methods.len() methods #let T7 = HN7.meshes.at(smooth7.first())
+#if T7.taubin_not_best.len() == 0 [in both metrics at every level] else [in
+#(T7.taubin_best_surface + T7.taubin_best_normal) of the #(2 * T7.rows) row–metric pairs, no
+other clearly better in the rest], its range clear of every other's in
 normal error in #H7.meshes.at(smooth7.first()).taubin_clear_normal of the
 #H7.meshes.at(smooth7.first()).rows rows and in surface RMS in
 #H7.meshes.at(smooth7.first()).taubin_clear_surface. ]#if creased7.contains("box") [On the box
