@@ -278,8 +278,8 @@ search
 
 # %%
 fmt = results.format_number
-units = {"lam": "λ / l̄² (one step)", "t": "t / l̄²", "k_pb": "k_PB", "iterations": "pairs",
-         "k": "k", "1-T": "1 − T", "sigma_s": "σ_s", "normal_iterations": "normal iterations"}
+units = {"lam": "λ / l̄² (one step)", "t": "t / l̄²", "k_pb": "pass band", "iterations": "pairs",
+         "k": "k", "1-T": "1 − T", "sigma_s": "range width", "normal_iterations": "normal iterations"}
 fixed_words = {
     "implicit": "one step, the input's cotangent operator, volume kept",
     "explicit": "steps of at most half the stable step, the input's operator",
@@ -820,6 +820,7 @@ headline["volume"] = {
 hits = sum(b["count"] for b in headline["bounds"])
 headline["bound_hits"] = hits
 headline["bound_double"] = hits - search["bound"]
+headline["domain_double"] = sum(b["count"] for b in headline["domains"]) - search["domain"]
 at_value = {}
 for (_n, _s, _d, k), o in oracle.items():
     for t in ("surface_rms", "normal"):

@@ -266,7 +266,7 @@ to the next. On it Taubin's filter has the lowest mean in surface RMS in
 #M("torus").rows rows#if M("torus").taubin_not_best.len() > 0 [ (elsewhere
 #names(M("torus").taubin_not_best.map(x => [#x.method in #(if x.metric == "normal" [normal
 error] else [surface RMS]) at #x.level $macron(l)$, #x.direction])), with ranges that overlap
-Taubin's)]; its range lies below every other method's in normal error in #M("torus").taubin_clear_normal of the
+Taubin's)]\; its range lies below every other method's in normal error in #M("torus").taubin_clear_normal of the
 #M("torus").rows rows and in surface RMS in #M("torus").taubin_clear_surface#if M("torus").overlap_levels_surface.len() > 0 [ (another method's
 range overlaps it at #names(M("torus").overlap_levels_surface.map(x => [#x])) $macron(l)$ in
 one direction or both)]#if HN.meshes.torus.taubin_margin.normal > 1 [, and its normal error is at
@@ -355,16 +355,18 @@ update did not undo), and ranks the methods much as the RMS does where the noise
 #if N.search.bound > 0 [
 *The search.* The #S.bound optima at a hard bound#if HN.bound_double > 0 [ (#HD.bound_hits bound
 values: #HD.bound_double optima sit at two bounds)] are #names(HD.bounds.map(b => [#b.count with
-#b.where (#names(b.meshes.map(pretty)))]))#if HD.bound_value_not_bound.len() > 0 [; besides,
-#names(HD.bound_value_not_bound.map(b => [#b.count optima with #b.where])) sit at a bound value
-but were classed as a plateau]. These are not optima: where a filter's iterations reach the #NI
-allowed, more filtering would still help (a planar side of the box), and its numbers in the
-tables are what the bound lets it reach.
+#b.where (#names(b.meshes.map(pretty)))])). They are not optima: where a filter's iterations
+reach the #NI allowed, more filtering would still help (a planar side of the box), and its
+numbers in the tables are what the bound lets it reach.
 ]#if N.search.domain > 0 [
-The #S.domain optima at the end of a domain are #names(HD.domains.map(b => [#b.count with
-#b.where (#names(b.meshes.map(pretty)))]))#if HD.domains.any(b => b.where.contains("T")) [: at
+The #S.domain optima at the end of a parameter's domain#if HN.domain_double > 0 [
+(#HD.domain_double of them at two ends)] are #names(HD.domains.map(b => [#b.count with #b.where
+(#names(b.meshes.map(pretty)))]))#if HD.domains.any(b => b.where.contains("T")) [: at
 $T = #TLO$ every neighbour counts, with a weight $(n_i dot n_j - T)^2$ that still favours
 similar normals — on these copies Sun et al.’s hard threshold costs more than it keeps].
+]#if HD.bound_value_not_bound.len() > 0 [
+Besides, #names(HD.bound_value_not_bound.map(b => [#b.count optima with #b.where])) sit at a
+bound value but on a plateau: the last step towards it gained less than #D.plateau_percent %.
 ]
 
 == The original's experiment <sec-denoise-original>
