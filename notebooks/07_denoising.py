@@ -265,7 +265,8 @@ for n in data:
             table.append(row)
 statuses = [o["status"][t] for o in oracle.values() for t in ("surface_rms", "normal")]
 search = {"optima": len(statuses), "interior": statuses.count("interior"),
-          "plateau": statuses.count("plateau"), "bound": statuses.count("bound"),
+          "plateau": statuses.count("plateau"), "domain": statuses.count("domain"),
+          "bound": statuses.count("bound"),
           "evaluations": int(sum(o["evaluations"] for o in oracle.values())),
           "bounds": sorted({(k, s, short[n], d) for (n, s, d, k), o in oracle.items()
                             for t in ("surface_rms", "normal") if o["status"][t] == "bound"})}
@@ -277,8 +278,8 @@ search
 
 # %%
 fmt = results.format_number
-units = {"lam": "λ / l̄² (one step)", "t": "t / l̄²", "k_pb": "k_PB", "iterations": "pairs",
-         "k": "k", "1-T": "1 − T", "sigma_s": "σ_s", "normal_iterations": "normal iterations"}
+units = {"lam": "λ / l̄² (one step)", "t": "t / l̄²", "k_pb": "pass band", "iterations": "pairs",
+         "k": "k", "1-T": "1 − T", "sigma_s": "range width", "normal_iterations": "normal iterations"}
 fixed_words = {
     "implicit": "one step, the input's cotangent operator, volume kept",
     "explicit": "steps of at most half the stable step, the input's operator",
@@ -692,6 +693,21 @@ for (n, _s, _d, k), o in oracle.items():
                 bounds[key]["meshes"].add(short[n])
 headline["bounds"] = [{"where": k, "count": v["count"], "meshes": sorted(v["meshes"])}
                       for k, v in sorted(bounds.items(), key=lambda kv: -kv[1]["count"])]
+# the optima at the end of a parameter's domain (an optimum of the method, nothing lies past it)
+domains = {}
+for (n, _s, _d, k), o in oracle.items():
+    for t in ("surface_rms", "normal"):
+        if o["status"][t] != "domain" or k == "spectral":
+            continue
+        for a in tuning.SPACES[k]:
+            v = o["best"][t][a.name]
+            if (v == a.lo and -1 in a.domain) or (v == a.hi and 1 in a.domain):
+                key = f"{labels[k]}: {units[a.name]} = {fmt(v)}"
+                domains.setdefault(key, {"count": 0, "meshes": set()})
+                domains[key]["count"] += 1
+                domains[key]["meshes"].add(short[n])
+headline["domains"] = [{"where": k, "count": v["count"], "meshes": sorted(v["meshes"])}
+                       for k, v in sorted(domains.items(), key=lambda kv: -kv[1]["count"])]
 headline["cutoff_beats_heat"] = sum(r["spectral"]["surface"]["mean"] < r["heat"]["surface"][
     "mean"] for r in table)
 headline["implicit_worse_normals"] = sum(r["implicit"]["normal"]["mean"] > r["heat"]["normal"][
@@ -782,6 +798,11 @@ for mesh in smooth_meshes:
         h[f"taubin_overlap_{key}"] = [where(r) for r in rows
                                       if not (r[f"best_{key}"] == "taubin"
                                               and r[f"clear_{key}"])]
+    # where another method has the lower mean: which, and whether its range clears Taubin's
+    h["taubin_not_best"] = [{"direction": r["direction"], "level": r["level"], "metric": key,
+                             "method": labels[r[f"best_{key}"]], "clear": r[f"clear_{key}"]}
+                            for r in rows for key in ("surface", "normal")
+                            if r[f"best_{key}"] != "taubin"]
     h["overlap_levels_surface"] = sorted({x["level"] for x in h["taubin_overlap_surface"]})
     h["clear_levels_surface"] = sorted({r["level"] for r in rows} - set(
         h["overlap_levels_surface"]))
@@ -799,10 +820,11 @@ headline["volume"] = {
 hits = sum(b["count"] for b in headline["bounds"])
 headline["bound_hits"] = hits
 headline["bound_double"] = hits - search["bound"]
+headline["domain_double"] = sum(b["count"] for b in headline["domains"]) - search["domain"]
 at_value = {}
-for (n, _s, _d, k), o in oracle.items():
+for (_n, _s, _d, k), o in oracle.items():
     for t in ("surface_rms", "normal"):
-        if o["status"][t] == "bound" or k == "spectral":
+        if o["status"][t] in ("bound", "domain") or k == "spectral":
             continue
         for a in tuning.SPACES[k]:
             if o["best"][t][a.name] in (a.lo, a.hi):
@@ -839,10 +861,10 @@ if "box" in creased:
                  exceptions=headline["meshes"]["box"]["not_filter_best"])
 for mesh in smooth_meshes:
     rows = [r for r in table if r["mesh"] == mesh]
-    claims.check(all(r["best_surface"] == "taubin" and r["best_normal"] == "taubin"
-                     for r in rows),
-                 "on the smooth mesh Taubin's filter is the best method in both metrics at "
-                 "every level", mesh=mesh)
+    claims.check(not any(x["clear"] for x in headline["meshes"][mesh]["taubin_not_best"]),
+                 "on the smooth mesh no method is clearly better than Taubin's filter at any "
+                 "level: where another has the lower mean, the ranges overlap", mesh=mesh,
+                 exceptions=headline["meshes"][mesh]["taubin_not_best"])
 claims.check(headline["explicit_heat_diff_percent"] < 10,
              "explicit smoothing run for a time t and the exact heat kernel at t agree within "
              "10 %", percent=headline["explicit_heat_diff_percent"])
