@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from meshlap import geometry, metrics, noise, shapes
-from meshlap.errors import MeshError
+from meshlap.errors import MeshError, MeshWarning
 from meshlap.geometry import bounding_box_diagonal
 from meshlap.metrics import (
     enclosed_volume,
@@ -264,3 +264,21 @@ def test_plane_rms_is_the_rms_distance_to_a_tilted_plane():
     assert plane_rms(P) == pytest.approx(0.0, abs=1e-14)
     assert plane_rms(P + d[:, None] * n) == pytest.approx(np.std(d), rel=0.02)
 
+
+
+def test_memo_is_keyed_by_content_not_identity():
+    """The connectivity kept between calls follows the faces' contents: the same array edited
+    in place (a face rewound) is measured afresh, and the kept arrays cannot be written."""
+    from meshlap.shapes import sphere
+
+    V, F = sphere(subdivisions=2)
+    F = F.copy()
+    before = metrics.enclosed_volume(V, F)
+    pairs, _ = metrics._edge_face_pairs(F)
+    with pytest.raises(ValueError):
+        pairs[0, 0] = 1
+    F[0] = F[0, ::-1]  # in place: same object, other contents
+    with pytest.warns(MeshWarning, match="wound against"):
+        after = metrics.enclosed_volume(V, F)
+    assert after == pytest.approx(before)
+    assert metrics.measures(V, 1.1 * V, F)["volume"] == pytest.approx(1.1**3)

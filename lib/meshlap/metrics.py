@@ -30,7 +30,9 @@ sampling spacing as a bias the way point-cloud (sample-to-sample) distances do.
 
 from __future__ import annotations
 
+import hashlib
 import warnings
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -540,11 +542,13 @@ def enclosed_volume(V, F):
     0.999
     """
     V, F = validate(V, F)
-    open_edges = len(boundary_edges(F))
+    open_edges, wound = _closure(F)
     if open_edges:
         raise MeshError(
             f"F: the mesh has {plural(open_edges, 'boundary edge')}: no enclosed volume"
         )
+    if wound:  # what outward_faces returns for consistently wound faces
+        return _signed_volumes(V, F)
     Fo, rewound = outward_faces(V, F)
     if rewound:
         warnings.warn(MeshWarning(
@@ -573,6 +577,47 @@ def volume_ratio(V, V_ref, F):
 
 
 # --------------------------------------------------------------------------------------------
+# What a run of measurements asks of the same faces at every step (the edge-face pairs, whether
+# the mesh is closed and consistently wound: sorts of the 3m half-edges) and of the same input
+# positions, computed once per content and kept for the last few: along a smoothing run these
+# repeated sorts were most of metrics.measures' cost. Values are the functions' own, to the bit;
+# the arrays kept are read-only.
+
+_MEMO: OrderedDict = OrderedDict()
+_MEMO_SIZE = 16
+
+
+def _digest(*arrays):
+    h = hashlib.blake2b(digest_size=16)
+    for a in arrays:
+        a = np.ascontiguousarray(a)
+        h.update(f"{a.dtype.str}{a.shape}".encode())
+        h.update(a.view(np.uint8).reshape(-1) if a.size else b"")
+    return h.digest()
+
+
+def _memo(kind, arrays, compute):
+    """``compute()``, kept under ``kind`` and the contents of ``arrays`` (last _MEMO_SIZE)."""
+    key = (kind, _digest(*arrays))
+    if key in _MEMO:
+        _MEMO.move_to_end(key)
+        return _MEMO[key]
+    value = compute()
+    for v in value if isinstance(value, tuple) else (value,):
+        if isinstance(v, np.ndarray):
+            v.flags.writeable = False
+    _MEMO[key] = value
+    while len(_MEMO) > _MEMO_SIZE:
+        _MEMO.popitem(last=False)
+    return value
+
+
+def _closure(F):
+    """``(number of boundary edges, consistently wound)`` of the faces, kept per content."""
+    return _memo("closure", (F,), lambda: (len(boundary_edges(F)), winding_conflicts(F) == 0))
+
+
+# --------------------------------------------------------------------------------------------
 # sharp features
 
 
@@ -583,8 +628,12 @@ def _edge_face_pairs(F):
     edge ``E[e]`` (``(i, j)``, ``i < j``, sorted by edge key). Boundary edges (one face) and
     non-manifold edges (three or more) are left out, so a metric works on any mesh, where
     :func:`meshlap.topology.edge_faces` refuses non-manifold edges. Vectorised: one sort of the
-    ``3m`` half-edge keys.
+    ``3m`` half-edge keys, done once per face array (kept, read-only, by content).
     """
+    return _memo("edge_face_pairs", (F,), lambda: _edge_face_pairs_of(F))
+
+
+def _edge_face_pairs_of(F):
     m = len(F)
     n = int(F.max()) + 1
     key = edge_keys(F, np.roll(F, -1, axis=1), n).T.ravel()  # half-edge k*m + f
@@ -721,18 +770,27 @@ def measures(V0, P, F):
         for any flat result).
     """
     V0, P, F = _pair(V0, P, F, other="P")
+    h, closed, v0, a0 = _memo("measures_input", (V0, F), lambda: _input_scales(V0, F))
+    out = {"dihedral": mean_dihedral_angle(P, F),
+           "displacement": float(np.linalg.norm(P - V0, axis=1).mean()) / h}
+    if closed:
+        out["volume"] = enclosed_volume(P, F) / v0
+    else:
+        out["area"] = float(face_areas(P, F).sum() / a0)
+        out["plane_rms"] = plane_rms(P) / h
+    return out
+
+
+def _input_scales(V0, F):
+    """What :func:`measures` needs of its input: ``(h̄, closed, volume or None, area or
+    None)``, refusing a mesh without a length scale or a closed one of zero volume."""
     check_extent(V0, F, what="V0")
     h2 = vertex_mean_squared_edge_length(V0, F)
     h = float(np.sqrt(h2[h2 > 0].mean()))
-    out = {"dihedral": mean_dihedral_angle(P, F),
-           "displacement": float(np.linalg.norm(P - V0, axis=1).mean()) / h}
-    if boundary_edges(F).size == 0:
+    if _closure(F)[0] == 0:
         v0 = enclosed_volume(V0, F)
         if not abs(v0) > 1e-12 * bounding_box_diagonal(V0) ** 3:
             raise MeshError("V0: the closed mesh encloses zero volume (a flat, closed sheet?): "
                             "no volume ratio")
-        out["volume"] = enclosed_volume(P, F) / v0
-    else:
-        out["area"] = float(face_areas(P, F).sum() / face_areas(V0, F).sum())
-        out["plane_rms"] = plane_rms(P) / h
-    return out
+        return h, True, v0, None
+    return h, False, None, face_areas(V0, F).sum()
