@@ -74,6 +74,12 @@ MEASURE = textwrap.dedent(
     out["alpha_center"] = int(clear[h // 2, w // 2, 3])
 
     hgt = R.render(V, F, colors=V[:, 1], size=size)
+    # a frame drawn again comes from the kept frames: equal, and a copy of its own
+    again = R.render(V.copy(), F.copy(), colors=V[:, 1].copy(), size=size)
+    again[:] = 0
+    out["memo_equal"] = bool(np.array_equal(R.render(V, F, colors=V[:, 1], size=size), hgt))
+    out["memo_other_field"] = bool(np.array_equal(R.render(V, F, colors=-V[:, 1], size=size),
+                                                  hgt))
     out["height_top"] = at(hgt, 0.5, 0.04)
     out["height_bottom"] = at(hgt, 0.5, 0.96)
     x = V[:, 0]
@@ -253,6 +259,11 @@ def test_sphere_covers_the_framed_disc(m):
     expected = np.pi * r_px**2 / (200 * 160)
     assert m["cover_white"] == pytest.approx(expected, rel=0.03)
     assert m["cover_alpha"] == pytest.approx(expected, rel=0.03)
+
+
+@on_platforms
+def test_a_frame_drawn_again_is_reused_as_a_copy(m):
+    assert m["memo_equal"] and not m["memo_other_field"]
 
 
 @on_platforms

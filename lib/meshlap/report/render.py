@@ -21,10 +21,13 @@ colormap unchanged, so the figure reads as the colormap.
 
 Frames are drawn at twice the size and box-filtered down (premultiplied alpha), the same on both
 platforms; the alpha channel comes from the depth buffer, because OSMesa ignores the RGBA request.
+A frame already drawn in this process (the same arrays and options, by content) is not drawn
+again: a figure that repeats panels of another reuses them (a copy of the kept frame).
 """
 
 from __future__ import annotations
 
+import hashlib
 import io
 import math
 import os
@@ -32,6 +35,7 @@ import subprocess
 import sys
 import tempfile
 import warnings
+from collections import OrderedDict
 
 import numpy as np
 
@@ -307,6 +311,11 @@ def render(
     w, h = (int(s) for s in size)
     if w < 1 or h < 1:
         raise ValueError(f"size must be positive (width, height), got {size!r}")
+    key = _frame_key(V, F, colors, (view, (w, h), background, shading, bool(wireframe), cmap,
+                                    clip, light, fill, nan_color))
+    if key is not None and key in _FRAMES:
+        _FRAMES.move_to_end(key)
+        return _FRAMES[key].copy()
     rgb, per = mesh_colors(colors, len(V), len(F), cmap, clip, nan_color=nan_color)
     pose, yfov, aspect, dist, radius = _frame(V, F, (w, h), view, fill)
 
@@ -336,7 +345,40 @@ def render(
         raise RenderError(f"rendering on {gl.PLATFORM} failed: {gl.first_line(err)}") from None
     finally:
         gl.count_frame(w * s, h * s)
-    return _finish(color, depth, (w, h), s, background)
+    out = _finish(color, depth, (w, h), s, background)
+    if key is not None:
+        _keep_frame(key, out)
+    return out
+
+
+# Frames already drawn, by the content of everything that decides their pixels: a figure that
+# shows the same panels again (a report grid joined from per-mesh grids) reuses them instead of
+# drawing them twice. The last _FRAMES_BYTES of frames are kept; a hit returns a copy.
+_FRAMES: OrderedDict = OrderedDict()
+_FRAMES_BYTES = 96 * 2**20
+
+
+def _frame_key(V, F, colors, options):
+    """A digest of the frame's inputs, or None when one has no plain value to key on (a
+    Colormap object, colours of object dtype)."""
+    if not isinstance(options[5], str):  # cmap given as a matplotlib object
+        return None
+    h = hashlib.blake2b(digest_size=20)
+    arrays = [V, F] if colors is None else [V, F, np.asarray(colors)]
+    for a in arrays:
+        if a.dtype == object:
+            return None
+        a = np.ascontiguousarray(a)
+        h.update(f"{a.dtype.str}{a.shape};".encode())
+        h.update(a.view(np.uint8).reshape(-1) if a.size else b"")
+    h.update(repr((gl.PLATFORM, colors is None, options)).encode())
+    return h.digest()
+
+
+def _keep_frame(key, image):
+    _FRAMES[key] = image.copy()
+    while len(_FRAMES) > 1 and sum(f.nbytes for f in _FRAMES.values()) > _FRAMES_BYTES:
+        _FRAMES.popitem(last=False)
 
 
 def _finish(color, depth, size, s, background):
