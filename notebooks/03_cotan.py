@@ -384,21 +384,24 @@ pairs = {
     "cotan": (lambda: cotan_loop(Vt, Ft),
               lambda: operators.laplace_beltrami(Vt, Ft, mass="barycentric")),
 }
-def wall_times(fn, repeat):
-    """Wall seconds of ``repeat`` calls of ``fn``, after one untimed warm-up call."""
+def cpu_times(fn, repeat):
+    """CPU seconds of this process over each of ``repeat`` calls of ``fn``, after one untimed
+    warm-up call. CPU, not wall, time: ``make report`` runs this notebook beside others, and
+    the loops and the vectorised calls here run on one thread (no BLAS), so their CPU time
+    does not count the other jobs on the machine."""
     fn()  # first-call costs (imports, caches) are not the operator's
     out = []
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = time.process_time()
         fn()
-        out.append(time.perf_counter() - start)
+        out.append(time.process_time() - start)
     return np.array(out)
 
 
 timings = {"faces": len(Ft), "vertices": len(Vt), "repeat_loop": timing_repeats[0],
            "repeat_vectorised": timing_repeats[1]}
 for key, (loop, vectorised) in pairs.items():
-    t_loop, t_vec = wall_times(loop, timing_repeats[0]), wall_times(vectorised, timing_repeats[1])
+    t_loop, t_vec = cpu_times(loop, timing_repeats[0]), cpu_times(vectorised, timing_repeats[1])
     timings[key] = {"loop_runs_s": t_loop.tolist(), "vectorised_runs_s": t_vec.tolist(),
                     "loop_s": float(t_loop.min()), "vectorised_s": float(t_vec.min()),
                     "ratio": float(t_loop.min() / t_vec.min()),
