@@ -63,16 +63,22 @@ system-deps:
 	  echo "run as root: apt-get install -y $(SYSTEM_PACKAGES)"; \
 	fi
 
-# Two notebooks at a time (JOBS). 04 runs first and alone: it times its eigen-solves on both
-# cores. Then 07 (the sweep, on both cores) starts beside the light ones (one core each, mostly
-# rendering), which follow one another in the other slot. Order-only prerequisites: they order
-# the runs, never add one. From clean on the 2-core machine the notebooks took 396 s in a row;
-# README.md gives the time this way.
+# Two notebooks at a time (JOBS), largest first: 07 (its sweep on both cores) in one slot, the
+# others one after another in the other (04 first, which also runs two capped eigs beside its
+# cells). Before any of them, alone, notebook 04's eigenbasis (k = 1000, both cores) is computed
+# into its cache with the time it took (the report compares that CPU time with eigs'), so the
+# time is a quiet machine's; notebook 04 reads it from there. Its other timed calls run on one
+# BLAS thread per process, whose CPU time does not grow with the load. Order-only
+# prerequisites: they order the runs, never add one. README.md gives the wall time.
 JOBS   ?= 2
-FIRST  := $(filter $(FIGURES)/04_%/results.json,$(RESULTS))
-SECOND := $(filter $(FIGURES)/07_%/results.json,$(RESULTS))
-$(filter-out $(FIRST),$(RESULTS)): | $(FIRST)
-ORDERED := $(FIRST) $(SECOND) $(filter-out $(FIRST) $(SECOND),$(RESULTS))
+EIGEN_TIMED := $(OUT)/build/eigenbasis-timed.stamp
+$(EIGEN_TIMED): notebooks/04_spectral.py $(LIBSRC) $(STAMP)
+	@$(PY) -m meshlap.report.pipeline eigenbasis $< $(QUICKFLAG)
+	@mkdir -p $(@D) && touch $@
+$(RESULTS): | $(EIGEN_TIMED)
+first_of = $(filter $(FIGURES)/$(1)_%/results.json,$(RESULTS))
+ORDERED := $(foreach n,07 04 05 06 03 01 02 08,$(call first_of,$(n)))
+ORDERED += $(filter-out $(ORDERED),$(RESULTS))
 
 report:
 	@$(MAKE) --no-print-directory -j$(JOBS) -Otarget $(PDF)

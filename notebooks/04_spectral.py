@@ -75,7 +75,6 @@ claims = Claims(strict=strict_claims)
 import os
 import resource
 import time
-from pathlib import Path
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -121,27 +120,13 @@ diag = geometry.bounding_box_diagonal(V)
 # ## The eigenbasis
 # Timed on a cache miss (the cache under `build/` is shared with section 7's notebook); the time
 # is kept beside the cache, so a rerun that hits it still reports the work, not the read.
+# `make report` fills this cache first, alone, so the time is that of a quiet machine; the
+# notebooks then run side by side.
 
 # %%
-n_workers = spectral.default_workers() if workers is None else workers
-cache = Path(cache_dir)
-before = set(cache.glob("*.npz")) if cache.is_dir() else set()
-t0, c0 = time.perf_counter(), cpu_seconds()
-lam, Phi = spectral.eigenbasis(V, F, k_max, cache=cache, workers=workers)
-t_ours, cpu_ours = time.perf_counter() - t0, cpu_seconds() - c0
-# The time of the run that filled the cache, kept beside it (a hit takes no time to measure).
-stamp = cache / f"timing-{data.record['sha256'][:16]}-{k_max}.json"
-new = set(cache.glob("*.npz")) - before
-known = results.load(stamp) if stamp.is_file() and not new else {}
-if new or "eigenbasis_cpu_s" not in known:
-    if not new:  # a cache from elsewhere: time the work itself
-        t0, c0 = time.perf_counter(), cpu_seconds()
-        spectral.eigenbasis(V, F, k_max, workers=workers, progress=False)
-        t_ours, cpu_ours = time.perf_counter() - t0, cpu_seconds() - c0
-    results.write_json(stamp, {"eigenbasis_s": t_ours, "eigenbasis_cpu_s": cpu_ours,
-                               "workers": n_workers, "cpu_load_1min": os.getloadavg()[0]})
-else:
-    t_ours, cpu_ours = known["eigenbasis_s"], known["eigenbasis_cpu_s"]
+lam, Phi, timed = experiments.timed_eigenbasis(V, F, k_max, cache=cache_dir,
+                                               sha256=data.record["sha256"], workers=workers)
+t_ours, cpu_ours, n_workers = timed["eigenbasis_s"], timed["eigenbasis_cpu_s"], timed["workers"]
 residual, orthogonality = spectral.eigen_errors(V, F, lam, Phi)
 checks = {"k": k_max, "vertices": len(V), "residual": residual, "orthogonality": orthogonality,
           "lambda_0": float(lam[0]), "phi0_spread": float(np.ptp(Phi[:, 0]) * np.sqrt(area))}
@@ -534,9 +519,16 @@ ringing
 
 # %%
 def timed_eigenbasis(mesh_V, mesh_F, k, **kw):
-    t0, c0 = time.perf_counter(), cpu_seconds()
-    spectral.eigenbasis(mesh_V, mesh_F, k, progress=False, **kw)
-    return time.perf_counter() - t0, cpu_seconds() - c0
+    """Wall and CPU seconds of one eigenbasis, on one BLAS thread per process (as eigs runs):
+    notebook 04 runs beside others in `make report`, and two spinning BLAS threads of this
+    process took 3-5 times the CPU time of one at a load of 8 (armadillo, k = 10), one thread
+    the same as on a quiet machine."""
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(limits=1, user_api="blas"):
+        t0, c0 = time.perf_counter(), cpu_seconds()
+        spectral.eigenbasis(mesh_V, mesh_F, k, progress=False, **kw)
+        return time.perf_counter() - t0, cpu_seconds() - c0
 
 
 # The smaller mesh first, while the two capped runs still go on (CPU times are unaffected).
@@ -567,7 +559,8 @@ timings = {"vertices": len(V), "k": k_max, "eigenbasis_s": t_ours, "eigenbasis_c
            "workers": n_workers, "sm_at_k": {**sm_big, **ratio(sm_big, cpu_ours)},
            "sm_small": {**sm_small, **ratio(sm_small, cpu_ours_small)}, "small_k": sm_finish_k,
            "eigenbasis_small_s": t_ours_small, "eigenbasis_small_cpu_s": cpu_ours_small,
-           "finish": finish, "cpu_load_1min": float(os.getloadavg()[0])}
+           "finish": finish, "cpu_load_1min": float(os.getloadavg()[0]),
+           "eigenbasis_load_1min": float(timed["cpu_load_1min"])}
 results.write_json(f"{out_dir}/timings.json", {"timings": timings,
                                                "display": results.display(timings)})
 timings

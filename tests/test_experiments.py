@@ -138,3 +138,21 @@ def test_feature_edges_find_a_cubes_edges_under_noise():
     got = experiments.feature_dihedrals(W, F, edges)
     assert got["sharp"] > got["flat"] > 0
     assert experiments.feature_dihedrals(W, F, {"none": np.zeros_like(on_edge)}) == {"none": None}
+
+
+def test_timed_eigenbasis_keeps_the_time_of_the_run_that_filled_the_cache(tmp_path):
+    """A second call reads the basis from the cache and reports the first call's time (what
+    make report relies on when it fills notebook 04's cache first, alone); a cache without its
+    time is timed by solving again."""
+    V, F = shapes.sphere(subdivisions=2)
+    sha = results.mesh_record("sphere", V, F)["sha256"]
+    lam, Phi, first = experiments.timed_eigenbasis(V, F, 12, cache=tmp_path, sha256=sha,
+                                                   workers=1)
+    assert first["eigenbasis_cpu_s"] > 0 and first["workers"] == 1
+    lam2, Phi2, again = experiments.timed_eigenbasis(V, F, 12, cache=tmp_path, sha256=sha,
+                                                     workers=1)
+    assert again == first and np.array_equal(lam, lam2) and np.array_equal(Phi, Phi2)
+    (stamp,) = tmp_path.glob("timing-*.json")
+    stamp.unlink()
+    _, _, retimed = experiments.timed_eigenbasis(V, F, 12, cache=tmp_path, sha256=sha, workers=1)
+    assert retimed != first and stamp.is_file()

@@ -374,3 +374,14 @@ def test_a_hand_run_gives_the_pipelines_results_and_figures(build, tmp_path, nam
             # the pixels (measured in a fresh clone), never in the numbers above.
             diff = np.abs(ours.astype(int) - theirs.astype(int))
             assert diff.max() <= 2, (fig, int(diff.max()))
+
+
+def test_the_eigenbasis_prestep_finds_what_it_needs_in_notebook_04():
+    """make report fills notebook 04's eigenbasis cache first from the notebook's own
+    parameters cell: the names it reads must be there (renaming one would make the notebook
+    compute, and time, its basis beside the others)."""
+    from meshlap.report import pipeline
+
+    p = pipeline.notebook_defaults(ROOT / "notebooks" / "04_spectral.py")
+    assert {"report_mesh", "quick_mesh", "k_max", "quick_k_max", "cache_dir", "workers"} <= set(p)
+    assert isinstance(p["k_max"], int) and isinstance(p["cache_dir"], str)

@@ -16,7 +16,8 @@ from meshlap import datasets
 from meshlap.report.results import mesh_record
 
 __all__ = ["NamedMesh", "load_meshes", "parameters", "output_dir", "best_of", "with_noise",
-           "smoothed_reference", "feature_edges", "feature_dihedrals"]
+           "smoothed_reference", "feature_edges", "feature_dihedrals", "cpu_seconds",
+           "timed_eigenbasis"]
 
 
 @dataclass(frozen=True)
@@ -244,6 +245,71 @@ def feature_dihedrals(P, F, edges):
     angle, _ = metrics.dihedral_angles(P, F)
     rad = np.radians(angle)
     return {k: (float(rad[mask].mean()) if mask.any() else None) for k, mask in edges.items()}
+
+
+def cpu_seconds():
+    """CPU seconds of this process and of its finished (waited-for) children: a process pool's
+    workers are included once the pool has shut down."""
+    import resource
+
+    me = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime
+
+
+def timed_eigenbasis(V, F, k, *, cache, sha256, workers=None):
+    """:func:`meshlap.spectral.eigenbasis` with its cache, and what computing it cost.
+
+    Timed on a cache miss; the time is kept beside the cache, in
+    ``timing-<sha256[:16]>-<k>.json``, so that a later call which reads the basis from the
+    cache reports the work, not the read. That is how ``make report`` times notebook 04's
+    eigenbasis on a quiet machine: it fills the cache first, alone (``python -m
+    meshlap.report.pipeline eigenbasis``), then runs the notebooks side by side. A cache filled
+    without its time (copied from elsewhere) is timed by solving once more.
+
+    Parameters
+    ----------
+    V, F : the mesh
+    k : int
+    cache : path-like
+        The eigenbasis cache folder.
+    sha256 : str
+        The mesh's sha256 (its record's), naming the timing file.
+    workers : int, optional
+        As for ``eigenbasis`` (default: one process per core).
+
+    Returns
+    -------
+    lam : (k,) array
+    Phi : (n, k) array
+    timing : dict
+        ``eigenbasis_s`` (wall), ``eigenbasis_cpu_s`` (this process and its workers),
+        ``workers``, ``cpu_load_1min`` (the 1-minute load when it was measured).
+    """
+    import os
+    from pathlib import Path
+
+    from meshlap import spectral
+    from meshlap.report import results
+
+    cache = Path(cache)
+    n_workers = spectral.default_workers() if workers is None else workers
+    before = set(cache.glob("*.npz")) if cache.is_dir() else set()
+    t0, c0 = time.perf_counter(), cpu_seconds()
+    lam, Phi = spectral.eigenbasis(V, F, k, cache=cache, workers=workers)
+    wall, cpu = time.perf_counter() - t0, cpu_seconds() - c0
+    stamp = cache / f"timing-{sha256[:16]}-{k}.json"
+    new = set(cache.glob("*.npz")) - before
+    known = results.load(stamp) if stamp.is_file() and not new else {}
+    if new or "eigenbasis_cpu_s" not in known:
+        if not new:  # a cache from elsewhere: time the work itself
+            t0, c0 = time.perf_counter(), cpu_seconds()
+            spectral.eigenbasis(V, F, k, workers=workers, progress=False)
+            wall, cpu = time.perf_counter() - t0, cpu_seconds() - c0
+        known = {"eigenbasis_s": wall, "eigenbasis_cpu_s": cpu, "workers": n_workers,
+                 "cpu_load_1min": os.getloadavg()[0]}
+        results.write_json(stamp, known)
+    return lam, Phi, known
 
 
 class CappedRun:

@@ -15,6 +15,11 @@
     (:func:`copy_static`), and an index (:func:`build_index`); nothing is fetched from the
     network, when it is built or read.
 
+``python -m meshlap.report.pipeline eigenbasis notebooks/04_spectral.py`` (what ``make report``
+    runs first, alone) computes notebook 04's eigenbasis into its cache with the time it took
+    (:func:`prime_eigenbasis`), so that the time is a quiet machine's although the notebooks
+    then run side by side.
+
 ``meshlap pdf --figures figures --out report/report.pdf``
     compiles ``report/report.typ`` with the Typst wheel (offline, bundled fonts), the figure folder
     handed to the document as ``sys.inputs.figures``.
@@ -175,6 +180,49 @@ def run_notebook(src, figures, build, *, quick=False, parameters=None):
     finally:
         shutil.rmtree(work, ignore_errors=True)
     return final
+
+
+def notebook_defaults(src):
+    """The values a notebook's ``parameters`` cell assigns (its defaults), by running that cell
+    alone (it only assigns literals)."""
+    import jupytext
+
+    nb = jupytext.read(Path(src))
+    cell = next((c for c in nb.cells if "parameters" in c.metadata.get("tags", [])), None)
+    if cell is None:
+        raise PipelineError(f"{src}: no cell tagged 'parameters'")
+    values = {}
+    exec(compile(cell.source, f"{src} (parameters)", "exec"), {}, values)  # noqa: S102
+    return values
+
+
+def prime_eigenbasis(src, *, quick=False):
+    """Compute notebook 04's eigenbasis into its cache, timed, as the notebook itself would.
+
+    ``make report`` runs this first and alone, then the notebooks side by side: the notebook
+    reads the basis and the time of computing it (on a quiet machine) from the cache
+    (:func:`meshlap.report.experiments.timed_eigenbasis`). The mesh, ``k`` and the cache come
+    from the notebook's ``parameters`` cell, ``k`` capped at half the vertices as the notebook
+    caps it; had they differed, the notebook would find no basis and compute (and time) it.
+
+    Returns
+    -------
+    dict
+        The timing (see ``timed_eigenbasis``).
+    """
+    from meshlap.report import experiments
+
+    src = Path(src).resolve()
+    p = notebook_defaults(src)
+    mesh = p["quick_mesh"] if quick else p["report_mesh"]
+    k = p["quick_k_max"] if quick else p["k_max"]
+    (data,) = experiments.load_meshes([mesh])
+    k = min(int(k), len(data.V) // 2)
+    cache = (src.parent / p["cache_dir"]).resolve()
+    _, _, timing = experiments.timed_eigenbasis(data.V, data.F, k, cache=cache,
+                                                sha256=data.record["sha256"],
+                                                workers=p.get("workers"))
+    return {"mesh": data.short_name, "k": k, **timing}
 
 
 def build_report(figures, out, *, source=None):
@@ -416,13 +464,19 @@ works offline.</p>
 
 
 def _main(argv=None):
-    """``python -m meshlap.report.pipeline static DIR | page EXECUTED HTML | index DIR PAGES``"""
+    """``python -m meshlap.report.pipeline eigenbasis NOTEBOOK | static DIR | page EXECUTED HTML |
+    index DIR PAGES``"""
     import argparse
     import sys
 
     parser = argparse.ArgumentParser(prog="python -m meshlap.report.pipeline",
-                                     description="Build the offline HTML edition.")
+                                     description="Prime notebook 04's eigenbasis cache; "
+                                                 "build the offline HTML edition.")
     sub = parser.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("eigenbasis", help="compute notebook 04's eigenbasis into its cache, "
+                                          "timed (make report does it first, alone)")
+    p.add_argument("notebook")
+    p.add_argument("--quick", action="store_true")
     p = sub.add_parser("static", help="copy plotly.js and MathJax into DIR/_static")
     p.add_argument("dir")
     p = sub.add_parser("page", help="export one executed notebook as a page")
@@ -434,7 +488,11 @@ def _main(argv=None):
     p.add_argument("--pdf")
     args = parser.parse_args(argv)
     try:
-        if args.command == "static":
+        if args.command == "eigenbasis":
+            t = prime_eigenbasis(args.notebook, quick=args.quick)
+            print(f"eigenbasis of {t['mesh']}, k = {t['k']}: {t['eigenbasis_cpu_s']:.1f} CPU s "
+                  f"({t['eigenbasis_s']:.1f} s wall, load {t['cpu_load_1min']:.2f})")
+        elif args.command == "static":
             copy_static(args.dir)
             print(f"wrote {Path(args.dir) / STATIC}")
         elif args.command == "page":
