@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
@@ -35,3 +36,24 @@ def test_cross_rows_of_strided_views_and_non_finite_values():
 def test_safe_divide_fills_where_the_divisor_is_zero():
     out = safe_divide(np.array([[1.0, 2.0], [3.0, 4.0]]), np.array([[2.0], [0.0]]), fill=-1.0)
     assert out.tolist() == [[0.5, 1.0], [-1.0, -1.0]]
+
+
+def test_memo_by_content_follows_the_contents_and_keeps_values_read_only():
+    from meshlap import _arrays
+
+    calls = []
+
+    def compute(a):
+        calls.append(1)
+        return a * 2, int(a.sum())
+
+    a = np.arange(6)
+    first = _arrays.memo_by_content("double", (a,), lambda: compute(a))
+    again = _arrays.memo_by_content("double", (a.copy(),), lambda: compute(a))
+    assert again is first and len(calls) == 1  # equal contents, another array: kept
+    with pytest.raises(ValueError):
+        first[0][0] = 5
+    a[0] = 7  # edited in place: computed afresh
+    assert _arrays.memo_by_content("double", (a,), lambda: compute(a))[1] == first[1] + 7
+    assert len(calls) == 2
+    assert _arrays.memo_by_content("other", (a,), lambda: "x") == "x"  # labels kept apart

@@ -1,14 +1,15 @@
 """Small array helpers the math modules share: safe division, row cross products, sparse diagonals,
-array digests."""
+array digests, results kept by the content of the arrays they came from."""
 
 from __future__ import annotations
 
 import hashlib
+from collections import OrderedDict
 
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["safe_divide", "cross_rows", "diagonal_matrix", "array_sha256"]
+__all__ = ["safe_divide", "cross_rows", "diagonal_matrix", "array_sha256", "memo_by_content"]
 
 
 def safe_divide(a, b, *, fill=0.0):
@@ -64,3 +65,44 @@ def array_sha256(V, F):
     h.update(np.ascontiguousarray(V, dtype=np.float64).tobytes())
     h.update(np.ascontiguousarray(F, dtype=np.int64).tobytes())
     return h.hexdigest()
+
+
+_MEMO: OrderedDict = OrderedDict()
+MEMO_SIZE = 16
+
+
+def _digest(arrays):
+    h = hashlib.blake2b(digest_size=16)
+    for a in arrays:
+        a = np.ascontiguousarray(a)
+        h.update(f"{a.dtype.str}{a.shape};".encode())
+        h.update(a.view(np.uint8).reshape(-1) if a.size else b"")
+    return h.digest()
+
+
+def memo_by_content(label, arrays, compute):
+    """``compute()``, kept under ``label`` and the contents (dtype, shape, bytes) of ``arrays``.
+
+    For what a run asks of the same arrays at every step (a mesh's edge-face pairs at each
+    smoothing iteration): the same contents give the kept value, an array edited in place is
+    computed afresh. The last :data:`MEMO_SIZE` values are kept; arrays in the value (alone or
+    in a tuple) are made read-only, so no caller can change what the next one gets.
+
+    Examples
+    --------
+    >>> F = np.array([[0, 1, 2]])
+    >>> memo_by_content("max", (F,), lambda: int(F.max()))
+    2
+    """
+    key = (label, _digest(arrays))
+    if key in _MEMO:
+        _MEMO.move_to_end(key)
+        return _MEMO[key]
+    value = compute()
+    for v in value if isinstance(value, tuple) else (value,):
+        if isinstance(v, np.ndarray):
+            v.flags.writeable = False
+    _MEMO[key] = value
+    while len(_MEMO) > MEMO_SIZE:
+        _MEMO.popitem(last=False)
+    return value

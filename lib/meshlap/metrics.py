@@ -30,15 +30,13 @@ sampling spacing as a bias the way point-cloud (sample-to-sample) distances do.
 
 from __future__ import annotations
 
-import hashlib
 import warnings
-from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.spatial import cKDTree
 
-from meshlap._arrays import cross_rows, safe_divide
+from meshlap._arrays import cross_rows, memo_by_content, safe_divide
 from meshlap.errors import DegenerateFaceWarning, MeshError, MeshWarning, plural
 from meshlap.geometry import (
     bounding_box_diagonal,
@@ -47,7 +45,9 @@ from meshlap.geometry import (
     vertex_mean_squared_edge_length,
     vertex_normals,
 )
-from meshlap.topology import boundary_edges, edge_keys, orient_faces, winding_conflicts
+from meshlap.topology import closed_and_wound as _closure
+from meshlap.topology import manifold_edge_faces as _edge_face_pairs
+from meshlap.topology import orient_faces, winding_conflicts
 from meshlap.validation import (
     check_choice,
     check_extent,
@@ -577,75 +577,7 @@ def volume_ratio(V, V_ref, F):
 
 
 # --------------------------------------------------------------------------------------------
-# What a run of measurements asks of the same faces at every step (the edge-face pairs, whether
-# the mesh is closed and consistently wound: sorts of the 3m half-edges) and of the same input
-# positions, computed once per content and kept for the last few: along a smoothing run these
-# repeated sorts were most of metrics.measures' cost. Values are the functions' own, to the bit;
-# the arrays kept are read-only.
-
-_MEMO: OrderedDict = OrderedDict()
-_MEMO_SIZE = 16
-
-
-def _digest(*arrays):
-    h = hashlib.blake2b(digest_size=16)
-    for a in arrays:
-        a = np.ascontiguousarray(a)
-        h.update(f"{a.dtype.str}{a.shape}".encode())
-        h.update(a.view(np.uint8).reshape(-1) if a.size else b"")
-    return h.digest()
-
-
-def _memo(kind, arrays, compute):
-    """``compute()``, kept under ``kind`` and the contents of ``arrays`` (last _MEMO_SIZE)."""
-    key = (kind, _digest(*arrays))
-    if key in _MEMO:
-        _MEMO.move_to_end(key)
-        return _MEMO[key]
-    value = compute()
-    for v in value if isinstance(value, tuple) else (value,):
-        if isinstance(v, np.ndarray):
-            v.flags.writeable = False
-    _MEMO[key] = value
-    while len(_MEMO) > _MEMO_SIZE:
-        _MEMO.popitem(last=False)
-    return value
-
-
-def _closure(F):
-    """``(number of boundary edges, consistently wound)`` of the faces, kept per content."""
-    return _memo("closure", (F,), lambda: (len(boundary_edges(F)), winding_conflicts(F) == 0))
-
-
-# --------------------------------------------------------------------------------------------
 # sharp features
-
-
-def _edge_face_pairs(F):
-    """The two faces of every manifold interior edge, and the edge.
-
-    Returns ``(pairs, E)``: ``pairs`` (p, 2) int64, faces ``pairs[e, 0] < pairs[e, 1]`` sharing
-    edge ``E[e]`` (``(i, j)``, ``i < j``, sorted by edge key). Boundary edges (one face) and
-    non-manifold edges (three or more) are left out, so a metric works on any mesh, where
-    :func:`meshlap.topology.edge_faces` refuses non-manifold edges. Vectorised: one sort of the
-    ``3m`` half-edge keys, done once per face array (kept, read-only, by content).
-    """
-    return _memo("edge_face_pairs", (F,), lambda: _edge_face_pairs_of(F))
-
-
-def _edge_face_pairs_of(F):
-    m = len(F)
-    n = int(F.max()) + 1
-    key = edge_keys(F, np.roll(F, -1, axis=1), n).T.ravel()  # half-edge k*m + f
-    order = np.argsort(key, kind="stable")
-    key = key[order]
-    start = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
-    count = np.diff(np.append(start, key.size))
-    two = start[count == 2]
-    pairs = np.stack([order[two] % m, order[two + 1] % m], axis=1)
-    pairs.sort(axis=1)
-    E = np.stack([key[two] // n, key[two] % n], axis=1)
-    return pairs.astype(np.int64), E
 
 
 def dihedral_angles(V, F):
@@ -770,7 +702,7 @@ def measures(V0, P, F):
         for any flat result).
     """
     V0, P, F = _pair(V0, P, F, other="P")
-    h, closed, v0, a0 = _memo("measures_input", (V0, F), lambda: _input_scales(V0, F))
+    h, closed, v0, a0 = memo_by_content("measures_input", (V0, F), lambda: _input_scales(V0, F))
     out = {"dihedral": mean_dihedral_angle(P, F),
            "displacement": float(np.linalg.norm(P - V0, axis=1).mean()) / h}
     if closed:
@@ -782,8 +714,8 @@ def measures(V0, P, F):
 
 
 def _input_scales(V0, F):
-    """What :func:`measures` needs of its input: ``(h̄, closed, volume or None, area or
-    None)``, refusing a mesh without a length scale or a closed one of zero volume."""
+    """``(h̄, closed, volume or None, area or None)`` of :func:`measures`' input, kept per
+    content (along a run it is the same input every step), with the refusals of measures."""
     check_extent(V0, F, what="V0")
     h2 = vertex_mean_squared_edge_length(V0, F)
     h = float(np.sqrt(h2[h2 > 0].mean()))

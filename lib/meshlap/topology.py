@@ -13,10 +13,13 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 
+from meshlap._arrays import memo_by_content
 from meshlap.errors import MeshError, plural
 from meshlap.validation import check_count, check_faces
 
 __all__ = [
+    "closed_and_wound",
+    "manifold_edge_faces",
     "halfedges",
     "edge_keys",
     "edges",
@@ -531,3 +534,40 @@ def orient_faces(F):
     Fo = F.copy()
     Fo[flipped] = Fo[flipped][:, [0, 2, 1]]
     return Fo, flipped, np.minimum(keep, flip).astype(np.int64)
+
+
+def closed_and_wound(F):
+    """``(number of boundary edges, whether no edge has two faces wound the same way)``: what a
+    volume needs to know of the faces, kept per content (:func:`meshlap._arrays.memo_by_content`:
+    a smoothing run asks it of the same faces at every step; two sorts of the half-edges)."""
+    F = _faces(F)
+    return memo_by_content("closed_and_wound", (F,),
+                           lambda: (len(boundary_edges(F)), winding_conflicts(F) == 0))
+
+
+def manifold_edge_faces(F):
+    """The two faces of every manifold interior edge, and the edge.
+
+    Returns ``(pairs, E)``: ``pairs`` (p, 2) int64, faces ``pairs[e, 0] < pairs[e, 1]`` sharing
+    edge ``E[e]`` (``(i, j)``, ``i < j``, sorted by edge key). Boundary edges (one face) and
+    non-manifold edges (three or more) are left out, so a metric works on any mesh, where
+    :func:`edge_faces` refuses non-manifold edges. Vectorised: one sort of the
+    ``3m`` half-edge keys, done once per face array (kept, read-only, by content).
+    """
+    F = _faces(F)
+    return memo_by_content("manifold_edge_faces", (F,), lambda: _manifold_edge_faces(F))
+
+
+def _manifold_edge_faces(F):
+    m = len(F)
+    n = int(F.max()) + 1
+    key = edge_keys(F, np.roll(F, -1, axis=1), n).T.ravel()  # half-edge k*m + f
+    order = np.argsort(key, kind="stable")
+    key = key[order]
+    start = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
+    count = np.diff(np.append(start, key.size))
+    two = start[count == 2]
+    pairs = np.stack([order[two] % m, order[two + 1] % m], axis=1)
+    pairs.sort(axis=1)
+    E = np.stack([key[two] // n, key[two] % n], axis=1)
+    return pairs.astype(np.int64), E
