@@ -229,8 +229,7 @@ higher largest errors of @tab-families; switching to Voronoi areas is a one-word
 is slightly lower with barycentric areas (@sec-forms). The coursework's three loops (@sec-uniform)
 are replaced by vectorised code. On a torus of #T.faces faces and #T.vertices vertices, on the
 machine that built this PDF, with each loop run #T.repeat_loop times and each vectorised
-function #T.repeat_vectorised times after one untimed warm-up call (CPU time of the process, so the
-other jobs on the machine are not counted; the ratios use the
+function #T.repeat_vectorised times after one untimed warm-up call (CPU time; the ratios use the
 unrounded times), the median loop over vertices for $L_u$ took #T.uniform.loop_median_s s against
 #T.uniform.vectorised_median_s s for `uniform_laplacian`, #T.uniform.ratio_median times slower
 (#span(T.uniform.ratio_low, T.uniform.ratio_high) over all pairs of runs, slowest against

@@ -211,10 +211,9 @@ processes on one BLAS thread each, beside the notebook's other cells, stopped af
 own CPU time, on the same #T.vertices vertices, and compare CPU seconds with CPU seconds:
 `eigenbasis`'s summed over its #T.workers processes (1-minute load #T.cpu_load_1min at the end of
 the run, so wall times say little; every time in this section is CPU time, read from the
-notebook's `timings.json` beside its results). `make report` computes the basis at $k =$ #T.k
-first, alone (load #T.eigenbasis_load_1min), then runs the notebooks side by side; the smaller
-`eigenbasis` runs below use one BLAS thread per process, as `eigs` does, because two spinning
-BLAS threads cost several times the CPU time on a loaded machine. At $k =$ #T.k `eigs`
+notebook's `timings.json` beside its results; `make report` times this basis first, alone, at load
+#T.eigenbasis_load_1min, and the smaller runs below on one BLAS thread per process, as `eigs`).
+At $k =$ #T.k `eigs`
 #if T.sm_at_k.seconds == none [ran for #capped(T.sm_at_k) without finishing] else [took #T.sm_at_k.seconds s]
 against #T.eigenbasis_cpu_s s for `eigenbasis`, checked and
 complete: #times(T.sm_at_k), which is all the cap can show. At $k =$ #T.small_k it
