@@ -36,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from meshlap._arrays import cross_rows, safe_divide
+from meshlap._arrays import cross_rows, memo_by_content, safe_divide
 from meshlap.errors import DegenerateFaceWarning, MeshError, MeshWarning, plural
 from meshlap.geometry import (
     bounding_box_diagonal,
@@ -45,7 +45,9 @@ from meshlap.geometry import (
     vertex_mean_squared_edge_length,
     vertex_normals,
 )
-from meshlap.topology import boundary_edges, edge_keys, orient_faces, winding_conflicts
+from meshlap.topology import closed_and_wound as _closure
+from meshlap.topology import manifold_edge_faces as _edge_face_pairs
+from meshlap.topology import orient_faces, winding_conflicts
 from meshlap.validation import (
     check_choice,
     check_extent,
@@ -540,11 +542,13 @@ def enclosed_volume(V, F):
     0.999
     """
     V, F = validate(V, F)
-    open_edges = len(boundary_edges(F))
+    open_edges, wound = _closure(F)
     if open_edges:
         raise MeshError(
             f"F: the mesh has {plural(open_edges, 'boundary edge')}: no enclosed volume"
         )
+    if wound:  # what outward_faces returns for consistently wound faces
+        return _signed_volumes(V, F)
     Fo, rewound = outward_faces(V, F)
     if rewound:
         warnings.warn(MeshWarning(
@@ -574,29 +578,6 @@ def volume_ratio(V, V_ref, F):
 
 # --------------------------------------------------------------------------------------------
 # sharp features
-
-
-def _edge_face_pairs(F):
-    """The two faces of every manifold interior edge, and the edge.
-
-    Returns ``(pairs, E)``: ``pairs`` (p, 2) int64, faces ``pairs[e, 0] < pairs[e, 1]`` sharing
-    edge ``E[e]`` (``(i, j)``, ``i < j``, sorted by edge key). Boundary edges (one face) and
-    non-manifold edges (three or more) are left out, so a metric works on any mesh, where
-    :func:`meshlap.topology.edge_faces` refuses non-manifold edges. Vectorised: one sort of the
-    ``3m`` half-edge keys.
-    """
-    m = len(F)
-    n = int(F.max()) + 1
-    key = edge_keys(F, np.roll(F, -1, axis=1), n).T.ravel()  # half-edge k*m + f
-    order = np.argsort(key, kind="stable")
-    key = key[order]
-    start = np.flatnonzero(np.concatenate(([True], key[1:] != key[:-1])))
-    count = np.diff(np.append(start, key.size))
-    two = start[count == 2]
-    pairs = np.stack([order[two] % m, order[two + 1] % m], axis=1)
-    pairs.sort(axis=1)
-    E = np.stack([key[two] // n, key[two] % n], axis=1)
-    return pairs.astype(np.int64), E
 
 
 def dihedral_angles(V, F):
@@ -721,18 +702,27 @@ def measures(V0, P, F):
         for any flat result).
     """
     V0, P, F = _pair(V0, P, F, other="P")
+    h, closed, v0, a0 = memo_by_content("measures_input", (V0, F), lambda: _input_scales(V0, F))
+    out = {"dihedral": mean_dihedral_angle(P, F),
+           "displacement": float(np.linalg.norm(P - V0, axis=1).mean()) / h}
+    if closed:
+        out["volume"] = enclosed_volume(P, F) / v0
+    else:
+        out["area"] = float(face_areas(P, F).sum() / a0)
+        out["plane_rms"] = plane_rms(P) / h
+    return out
+
+
+def _input_scales(V0, F):
+    """``(h̄, closed, volume or None, area or None)`` of :func:`measures`' input, kept per
+    content (along a run it is the same input every step), with the refusals of measures."""
     check_extent(V0, F, what="V0")
     h2 = vertex_mean_squared_edge_length(V0, F)
     h = float(np.sqrt(h2[h2 > 0].mean()))
-    out = {"dihedral": mean_dihedral_angle(P, F),
-           "displacement": float(np.linalg.norm(P - V0, axis=1).mean()) / h}
-    if boundary_edges(F).size == 0:
+    if _closure(F)[0] == 0:
         v0 = enclosed_volume(V0, F)
         if not abs(v0) > 1e-12 * bounding_box_diagonal(V0) ** 3:
             raise MeshError("V0: the closed mesh encloses zero volume (a flat, closed sheet?): "
                             "no volume ratio")
-        out["volume"] = enclosed_volume(P, F) / v0
-    else:
-        out["area"] = float(face_areas(P, F).sum() / face_areas(V0, F).sum())
-        out["plane_rms"] = plane_rms(P) / h
-    return out
+        return h, True, v0, None
+    return h, False, None, face_areas(V0, F).sum()
