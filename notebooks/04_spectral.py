@@ -175,6 +175,9 @@ inertia_summary = {"shifts": len(inertia),
                    "error_max": max(r["backward_error"] for r in inertia),
                    "rounding_max": max(r["rounding"] for r in inertia),
                    "gap_min": min(r["gap"] for r in inertia),
+                   "gap_min_shift_over_lambda_k": min(inertia, key=lambda r: r["gap"])[
+                       "shift_over_lambda_k"],
+                   "gap_min_is_first": min(inertia, key=lambda r: r["gap"]) is inertia[0],
                    "safety_min": worst["safety"], "safety_median": float(np.median(
                        [r["safety"] for r in inertia])),
                    "worst_shift_over_lambda_k": worst["shift_over_lambda_k"],
@@ -303,10 +306,14 @@ twice = [j for j in both_sides if j in shown]
 c = float(np.percentile(np.abs(Phi[:, shown]), 99.0))
 # The low modes from the first view; the two of `both_sides` from both, so their nodal domains
 # can be counted on the page (the interactive view below turns every one).
+# Those two are drawn as their sign (two colours), so that each nodal domain is one patch of
+# one colour: on the diverging map, domains meet in near-white bands and cannot be told apart.
 panels = [(j, views[0]) for j in shown if j not in twice] + [(j, v) for j in twice for v in views]
-images = [render.render(V, F, colors=Phi[:, j], clip=(-c, c), cmap="RdBu_r", view=v,
+images = [render.render(V, F, colors=np.sign(Phi[:, j]) if j in twice else Phi[:, j],
+                        clip=(-1.0, 1.0) if j in twice else (-c, c), cmap="RdBu_r", view=v,
                         size=(360, 540), fill=fill) for j, v in panels]
-titles = [f"φ{j}" if v == views[0] else f"φ{j}, behind" for j, v in panels]
+titles = [(f"φ{j} sign" if j in twice else f"φ{j}") + ("" if v == views[0] else ", behind")
+          for j, v in panels]
 figures.panel(images, ncols=min(5, len(images)), titles=titles,
               path=f"{out_dir}/eigenvectors.png", fontsize=26,
               colorbar=dict(cmap="RdBu_r", clip=(-c, c), label="φ (1/length)", extend="both"))
@@ -592,6 +599,10 @@ claims.check(all(r["safety"] > 10 and (r["top"] or r["count"] == r["found_below"
 claims.check(checks["floor_max"] < 0.5 * eigen_tol and residual < eigen_tol,
              "on this mesh the rounding floor is under tol at every pair, so tol alone decides",
              floor=checks["floor_max"], residual=residual)
+rms = [r["rms_M"] for r in curve]
+claims.check(all(b <= a for a, b in zip(rms, rms[1:], strict=False)),
+             "the projection's RMS vertex distance falls at every k, as its M-norm error must",
+             rms=rms)
 claims.check(curve[-1]["rms_M"] < curve[0]["rms_M"] / 5,
              "with M the reconstruction error falls with k", first=curve[0]["rms_M"],
              last=curve[-1]["rms_M"])
@@ -643,4 +654,6 @@ results.save(out_dir, {
     "nodal_domains": nodal, "nodal_at_bound": nodal_at_bound, "eigenvector_range": c,
     "best_plain_k": min(curve, key=lambda r: r["rms_plain_scaled"])["k"],
     "at_k_max": curve[-1], "claims": claims.summary(),
+    # the M-norm error is not plotted: it lies on the RMS curve, within this relative distance
+    "m_norm_vs_rms_max": max(abs(r["m_norm"] / r["rms_M"] - 1) for r in curve),
 }, meshes=[data.record], parameters=params)

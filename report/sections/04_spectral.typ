@@ -1,4 +1,7 @@
 #import "../lib.typ": *
+// Figures and tables in the flow, each after the paragraph that first cites it: a float moved to
+// the top or bottom of a page cuts the sentence that runs across that page's edge.
+#let nbfig = nbfig.with(placement: none)
 #let R = results("04_spectral")
 #let D = R.display
 #let P = R.parameters
@@ -13,6 +16,9 @@
 // eigs' CPU time over ours: "10.5 times", or "at least 2.03 times" for a capped run.
 #let times(run) = if run.ratio == none [at least #run.ratio_lower_bound times] else [#run.ratio times]
 #let RG = D.ringing
+// The first k at which the one-sided Hausdorff distance of the projection rises (it need not fall).
+#let HI = range(R.results.curve.len() - 1).find(i =>
+  R.results.curve.at(i + 1).hausdorff_M > R.results.curve.at(i).hausdorff_M)
 
 = Modal analysis <sec-spectral>
 
@@ -30,8 +36,10 @@ The best approximation of the coordinates $X$ in the span of the first $k$ of th
 $norm(x)_M^2 = x^top M x$, is therefore the $M$-orthogonal projection
 $ X_k = Phi_k Phi_k^top M X, $ <eq-proj>
 whose error can only decrease as $k$ grows and vanishes at $k = n$. A filter with gain
-$g(lambda)$ is $sum_i g(lambda_i) phi_i phi_i^top M X$; the projection is the hard cut-off
-$g = [i < k]$, and the heat kernel $g = e^(-t lambda)$ ($t$ a time in length²) is its smooth
+$g(lambda)$ is $sum_i g(lambda_i) phi_i phi_i^top M X$; the projection is the hard cut-off,
+$g = 1$ on the first $k$ modes by index and 0 on the rest (where $lambda_(k-1) = lambda_k$, a
+multiplet split by the cut, which partners are kept depends on the basis the solver returned
+within it; $[lambda < lambda_k]$ would keep them all or none), and the heat kernel $g = e^(-t lambda)$ ($t$ a time in length²) is its smooth
 counterpart. For a closed surface of area $A$, Weyl's law @weyl1911 predicts $lambda_k approx
 4 pi k slash A$.
 
@@ -56,20 +64,27 @@ round-off beforehand (a tiny pivot makes $L$ large). The computed $L, D$ are the
 of $S - sigma M + E$. Along $S - sigma M + t E$, $t$ from 1 to 0, Weyl's inequality keeps every
 eigenvalue within $norm(E)_2 <= norm(E)_F$ of its value at $t = 1$, so the count is that of
 $S - sigma M$ whenever $norm(E)_F < tilde(delta)$, the smallest $|$eigenvalue$|$ of the
-factored matrix $S - sigma M + E$. This is an a-posteriori check, and the notebook makes it at
+factored matrix $S - sigma M + E$ (a standard eigenvalue of that matrix, not a distance
+$|lambda_i - sigma|$ of the pencil). This is an a-posteriori check, and the notebook makes it at
 the #D.inertia_summary.shifts shifts that `eigenbasis` itself factors for $k =$ #D.checks.k
 (`slicing.planned_shifts`, which places them exactly as the solver does; a band added later,
 where a count disagrees, is not covered). $norm(E)_F$ is evaluated from the factor (at most
 #D.inertia_summary.error_max), plus a bound on the rounding of that evaluation
-($gamma_c norm(|L||D||L^top| + |S - sigma M|)_F$ with $c$ the longest inner product; at most
-#D.inertia_summary.rounding_max, so it dominates), and $tilde(delta)$ comes from a Lanczos run on
-the inverse with the same factor (`slicing.count_certificate`), not from the computed spectrum,
-which a skipped eigenvalue would inflate. Per shift, $tilde(delta)$ exceeds the bound on
+($c u norm(|L||D||L^top| + |S - sigma M|)_F$, with $u$ the unit round-off and $c$ the longest
+inner product of the product $L D L^top$ plus 2; at most #D.inertia_summary.rounding_max, so it
+dominates), and $tilde(delta)$ comes from a Lanczos run on the inverse with the same factor
+(`slicing.count_certificate`), not from the computed spectrum, which a skipped eigenvalue would
+inflate. That makes $tilde(delta)$ an estimate, not a bound: a Ritz value of the inverse lies
+inside its spectrum, so $1 slash theta$ can only overestimate the smallest $|$eigenvalue$|$, the
+unsafe side, and the run stops at a relative accuracy of $10^(-6)$; the margin below is what
+makes the check convincing, not a proof. Per shift, $tilde(delta)$ exceeds the bound on
 $norm(E)_F$ by a factor of at least #D.inertia_summary.safety_min (median
 #D.inertia_summary.safety_median); the smallest factor is at the shift
 $#D.inertia_summary.worst_shift_over_lambda_k lambda_k$, where the rounding bound is largest
 ($tilde(delta) =$ #D.inertia_summary.worst_gap against #D.inertia_summary.worst_error_bound), and
-the closest any shift comes to an eigenvalue is $tilde(delta) =$ #D.inertia_summary.gap_min. Below
+the smallest $tilde(delta)$, #D.inertia_summary.gap_min, is that of the shift
+$sigma = #D.inertia_summary.gap_min_shift_over_lambda_k lambda_k$#if D.inertia_summary.gap_min_is_first == "true" [,
+the first, placed by design just below $lambda_0 = 0$]. Below
 $lambda_k$ every count equals the number of eigenvalues found. Where the
 factor breaks down the code does not trust it: a zero or non-finite pivot moves the shift by a
 relative $10^(-9)$ (up to eight times, then raises), and a count that disagrees with the
@@ -82,8 +97,9 @@ checks its own answer. $norm(Phi^top M Phi - I)_max$ must be below the tolerance
 must the relative residual $rho = norm(S phi - lambda M phi) slash (norm(M phi) max(lambda, 4 pi
 slash A))$, except that a pair whose $rho$ is above it passes when $rho$ is under the rounding
 floor of evaluating it, $sqrt(r) u norm(|S||phi| + |lambda| M |phi|) slash (norm(M phi)
-max(|lambda|, 4 pi slash A))$ ($u$ the unit round-off, $r$ the most entries in a row of $S$;
-`spectral.residual_floor`), which needles push above the tolerance (@sec-degenerate). Otherwise
+max(|lambda|, 4 pi slash A))$ ($r$ the most entries in a row of $S$;
+`spectral.residual_floor`): on meshes with needle-shaped triangles, whose large cotangent
+weights make $|S|$ large, that floor can itself exceed the tolerance (@sec-degenerate). Otherwise
 it raises with both numbers. On this section's mesh the floor is #D.checks.floor_median at the median pair
 and at most #D.checks.floor_max, #D.checks.tol_over_floor times under the tolerance, so the
 tolerance alone decides. $rho$ is measured in Euclidean norms; the
@@ -135,8 +151,13 @@ level, while within a group the values split (by up to #F0.degrees.at(3).spread 
 below it the original's sum $sum_(i < k) (x^top phi_i) phi_i$, which leaves out $M$.
 @fig-error measures both (@sec-spectral-differs explains the difference): with $M$ the RMS vertex
 distance falls from #D.curve.first().rms_M (at $k = 1$) to #K.rms_M of the bounding-box diagonal
-at $k =$ #K.k, and the one-sided Hausdorff distance to #(K.hausdorff_M)\; the $M$-norm error
-decreases at every $k$, as a projection's must.
+at $k =$ #K.k (@fig-error, left), and the one-sided Hausdorff distance to #(K.hausdorff_M). The
+$M$-norm error $norm(X - X_k)_M$, which a projection must decrease, decreases at every $k$ (the
+notebook asserts it; it is not plotted, since it lies on the RMS curve: the two differ by at
+most #D.m_norm_vs_rms_max relative here), and so does the RMS distance; the one-sided
+Hausdorff distance, which the projection does not minimise, need not#if HI != none [: it rises
+from #D.curve.at(HI).hausdorff_M at $k =$ #D.curve.at(HI).k to #D.curve.at(HI + 1).hausdorff_M
+at $k =$ #D.curve.at(HI + 1).k].
 
 #nbfig("04_spectral", "reconstructions.png",
   [Top row: $X_k = Phi_k Phi_k^top M X$. Bottom row: the original's $sum_(i<k) (x^top phi_i)
@@ -160,7 +181,8 @@ removes the same share of the step's $M$-norm as the cut-off (a share of #RG.rem
 lambda_k =$ #RG.t_lambda_k), overshoots by #RG.heat_overshoot and undershoots by
 #RG.heat_undershoot. The values outside $[0, 1]$ cover
 #RG.hard_beyond_share of the area for the cut-off; for the heat kernel they cover
-#RG.heat_beyond_share, but none exceeds the truncation's #RG.heat_overshoot. That small remainder is the truncation's: the heat kernel is
+#RG.heat_beyond_share, by at most #RG.heat_overshoot. That small remainder comes from the
+truncation: the heat kernel is
 summed over the #D.checks.k computed modes only, where the last has weight $e^(-t lambda_1000) =$
 #RG.last_weight ($t lambda_1000 =$ #RG.t_lambda_max), and with fewer modes it rings more
 (it overshoots by #RG.truncated.map(r => [#r.overshoot from #r.modes modes]).join(" and ")).
@@ -184,7 +206,6 @@ a discrete operator with negative weights, but it holds here#if D.nodal_at_bound
 far below it. By then the oscillation is on the scale of the mesh's limbs, which it rings along.
 
 #figure(
-  placement: auto,
   grid(columns: 2, gutter: 6pt,
     image(figdir + "/04_spectral/ringing_step.png"),
     image(figdir + "/04_spectral/ringing_shape.png")),
@@ -197,9 +218,10 @@ far below it. By then the oscillation is on the scale of the mesh's limbs, which
 ) <fig-ringing>
 
 #nbfig("04_spectral", "eigenvectors.png",
-  [Eigenvectors $phi_i$ ($M$-normalised, units 1/length) on one diverging colour map (red–blue,
-  "RdBu"), symmetric about 0 and shared by all panels: the low ones from the front,
-  $phi_10$ and $phi_100$ also from behind (the notebook turns every one).],
+  [Eigenvectors $phi_i$ ($M$-normalised, units 1/length): the low ones from the front on one
+  diverging colour map (red–blue, "RdBu", linear), symmetric about 0; $phi_10$ and $phi_100$
+  from the front and from behind as their sign only (red: positive, blue: negative), so that each
+  nodal domain is one patch of one colour (the notebook turns every one).],
   label: <fig-modes>)
 
 == Where this differs from the original <sec-spectral-differs>
@@ -211,7 +233,8 @@ processes on one BLAS thread each, beside the notebook's other cells, stopped af
 own CPU time, on the same #T.vertices vertices, and compare CPU seconds with CPU seconds:
 `eigenbasis`'s summed over its #T.workers processes (1-minute load #T.cpu_load_1min at the end of
 the run, so wall times say little; every time in this section is CPU time, read from the
-notebook's `timings.json` beside its results). At $k =$ #T.k `eigs`
+notebook's `timings.json` beside its results: machine-dependent, so kept apart from the
+deterministic `results.json`, and different on every run). At $k =$ #T.k `eigs`
 #if T.sm_at_k.seconds == none [ran for #capped(T.sm_at_k) without finishing] else [took #T.sm_at_k.seconds s]
 against #T.eigenbasis_cpu_s s for `eigenbasis`, checked and
 complete: #times(T.sm_at_k), which is all the cap can show. At $k =$ #T.small_k it
@@ -235,6 +258,7 @@ and gave two reasons: "the noise is mainly present in the high-frequency informa
 area estimation in constructing the matrix M is not accurate enough". Neither explains it. Our
 construction differs from the original's in its areas (its mass is $2 A_i$ with barycentric
 $A_i$, `vetrices_ares / 3 * 2` in its appendix, against its $C$ without the ½; ours are mixed
-Voronoi areas), but used as the projection @eq-proj it gives an error that decreases at every
-$k$ (@fig-error), and so would the original's areas: for any positive diagonal $M$ the
+Voronoi areas), but used as the projection @eq-proj it gives an $M$-norm error that decreases
+at every $k$ (asserted by the notebook; the RMS distance of @fig-error, left, falls with it),
+and so would the original's areas: for any positive diagonal $M$ the
 $M$-orthogonal projection's $M$-norm error cannot grow with $k$. The missing $M$ does.
