@@ -147,6 +147,18 @@ def folded(m, P):
     return 100.0 * float(geometry.flipped_faces(reference[m.name], P, m.F).mean())
 
 
+def folds(m, P):
+    """The folds a run made, as face counts: folded against the smoothed reference now, those
+    of them that were not folded in the input (created by the run), and the input's folds the
+    run undid. The input's own noise folds 0.4 % of fandisk_ns's faces against that reference:
+    a count of folded faces alone mixes them with the run's."""
+    now = geometry.flipped_faces(reference[m.name], P, m.F)
+    before = geometry.flipped_faces(reference[m.name], m.V, m.F)
+    return {"folded_faces": int(now.sum()), "faces": len(m.F),
+            "created": int((now & ~before).sum()), "undone": int((before & ~now).sum()),
+            "created_percent": 100.0 * float((now & ~before).mean())}
+
+
 info, features, reference = {}, {}, {}
 for m in data:
     lam_s = smoothing.stable_step(m.V, m.F, exact=True)  # the true limit (Lanczos)
@@ -167,7 +179,9 @@ for m in data:
                      "below_equilateral": equilateral["stable_over_h2"] / (lam_s / h2)},
         "input": {**metrics.measures(m.V, m.V, m.F),
                   "features": experiments.feature_dihedrals(m.V, m.F, features[m.name]),
-                  "folded_percent": folded(m, m.V)},
+                  "folded_percent": folded(m, m.V),
+                  "folded_faces": int(geometry.flipped_faces(reference[m.name], m.V, m.F).sum()),
+                  "faces": len(m.F)},
         "lams": [{"lam": lam, "over_stable": lam / lam_s, "over_h2": lam / h2,
                   "predicted_unstable": bool(lam > lam_s),
                   "predicted_growth": abs(1 - 2 * lam / lam_s)} for lam in lam_grid(m, lam_s)],
@@ -219,6 +233,8 @@ for m in data:
             "grew": bool(finite[-1] > r0), "roughness_ratio": finite[-1] / r0,
             "predicted_growth": row["predicted_growth"],
             "measured_growth": finite[-1] / finite[-2] if len(finite) > 1 else None,
+            "growth_error": abs(finite[-1] / finite[-2] / row["predicted_growth"] - 1)
+            if len(finite) > 1 and row["predicted_unstable"] else None,
             "overflow_iteration": overflow,
         })
     lam_s = info[m.name]["stable_step"]
@@ -231,7 +247,10 @@ for m in data:
         brackets.append({
             "name": m.name, "over_stable": f, "predicted_growth": abs(1 - 2 * f),
             "held": {"roughness_ratio": held[-1] / r0, "overflow_iteration": overflow,
-                     "measured_growth": held[-1] / held[-2], "history": [h / r0 for h in held]},
+                     "measured_growth": held[-1] / held[-2],
+                     # relative to the predicted rate (one prints "1.2", the other "1.20")
+                     "growth_error": abs(held[-1] / held[-2] / abs(1 - 2 * f) - 1),
+                     "history": [h / r0 for h in held]},
             "refreshed": {"roughness_ratio": refreshed[-1] / r0,
                           "roughness_min": min(refreshed) / r0,
                           "history": [h / r0 for h in refreshed],
@@ -333,7 +352,7 @@ for m in data:
                                 "count_safety": safety,
                                 "unstable_percent": None if count is None
                                 else 100.0 * count / len(P),
-                                "folded_percent": folded(m, P)}
+                                "folded_percent": folded(m, P), **folds(m, P)}
                     if bnd.any():
                         watch[i]["boundary_displacement"] = float(
                             np.linalg.norm(P[bnd] - m.V[bnd], axis=1).mean() / h)
@@ -419,6 +438,12 @@ class _Reached(Exception):
     pass
 
 
+def plane_normal(P):
+    """The unit normal of the points' least-squares plane."""
+    X = P - P.mean(axis=0)
+    return np.linalg.svd(X, full_matrices=False)[2][-1]
+
+
 drift, drift_meshes, drift_fields, drift_titles = [], [], [], []
 for m in data:
     bnd = topology.boundary_vertices(m.F, len(m.V))
@@ -448,6 +473,9 @@ for m in data:
         row[lap] = {"lam": lam, "iterations": state["i"], "reached": state["i"] is not None,
                     "tangential_share": float(np.sum(dt**2) / max(np.sum(d**2), 1e-300)),
                     "tangential_share_input_normals": metrics.tangential_share(m.V, last, m.F),
+                    # an open mesh that is a noisy plane has a known normal: its best-fit plane's
+                    "tangential_share_plane_normal": None if info[m.name]["closed"] else float(
+                        1.0 - np.sum((d @ plane_normal(m.V)) ** 2) / max(np.sum(d**2), 1e-300)),
                     "tangential_mean": float(np.linalg.norm(dt, axis=1).mean() / h),
                     **metrics.measures(m.V, last, m.F)}
         drift_meshes.append((m.V, m.F))
@@ -588,8 +616,8 @@ for b in brackets:
                      measured=held["measured_growth"])
     claims.check(b["refreshed"]["roughness_ratio"] > 1.5 * b["refreshed"]["roughness_min"]
                  and b["refreshed"]["lam_over_current_stable"] > 1,
-                 "refreshed, either side of λs, the roughness turns up again once the current "
-                 "limit has fallen below λ", mesh=b["name"], over_stable=b["over_stable"],
+                 "refreshed, either side of λs, the roughness turns up again, and λ ends beyond the "
+                 "current limit", mesh=b["name"], over_stable=b["over_stable"],
                  ratio=b["refreshed"]["roughness_ratio"], low=b["refreshed"]["roughness_min"],
                  now=b["refreshed"]["lam_over_current_stable"])
 claims.check(abs(equilateral["stable_over_h2"] - 1 / 3) < 1e-9,
@@ -625,6 +653,7 @@ for m in data:
                          "the good λ removes the noise of the flat regions and rounds the sharp "
                          "edges off", mesh=m.name, sharp=[f_in["sharp"], f_out["sharp"]],
                          flat=[f_in["flat"], f_out["flat"]])
+fold_per_mode = []  # faces folded by the run per amplified mode, closed and open mesh
 if open_ and closed and not quick:  # the refreshed flow: what separates the plane's failure
     # from fandisk's run (on the quick sphere the stable λ never passes the current limit)
     o = min((r for r in info[open_[0].name]["lams"] if not r["predicted_unstable"]),
@@ -638,11 +667,20 @@ if open_ and closed and not quick:  # the refreshed flow: what separates the pla
         wo, wc = o["refreshed"]["watch"][str(i)], c["refreshed"]["watch"][str(i)]
         share = [wo["unstable_percent"], wc["unstable_percent"]]
         claims.check(share[0] > 5 * share[1]
-                     and wo["folded_percent"] > 5 * wc["folded_percent"] > 0,
-                     "refreshed beyond the current limit both meshes fold; the plane has many "
-                     "times the share of amplified modes and of folded faces",
-                     iteration=i, unstable_percent=share,
-                     folded_percent=[wo["folded_percent"], wc["folded_percent"]])
+                     and wo["created_percent"] > 5 * wc["created_percent"] > 0,
+                     "refreshed beyond the current limit both meshes fold faces of their own; "
+                     "the plane has many times the share of amplified modes and of faces folded "
+                     "by the run", iteration=i, unstable_percent=share,
+                     created_percent=[wo["created_percent"], wc["created_percent"]])
+        per_mode = [wc["created"] / wc["unstable_modes"], wo["created"] / wo["unstable_modes"]]
+        fold_per_mode.append({"iteration": i, "closed": per_mode[0], "open": per_mode[1],
+                              "factor": per_mode[1] / per_mode[0]})
+for i in info.values():  # a run that amplifies no mode of its current mesh folds no face
+    for row in i["lams"]:
+        for it, w in row["refreshed"]["watch"].items():
+            if w.get("unstable_modes") == 0:
+                claims.check(w["created"] == 0, "a run that amplifies no mode folds no face",
+                             mesh=i["name"], lam=row["lam"], iteration=it, created=w["created"])
 for row in operator_rows:
     if "area" in row["fixed"]:
         claims.check(row["refreshed"]["dihedral"] > 10 * row["fixed"]["dihedral"]
@@ -662,6 +700,13 @@ for row in drift:
                      "the closed mesh", mesh=row["name"],
                      uniform=row["uniform"]["tangential_share"],
                      cotan=row["cotan"]["tangential_share"])
+    if row["uniform"]["tangential_share_plane_normal"] is not None and not quick:
+        u, c_ = (row["uniform"]["tangential_share_plane_normal"],
+                 row["cotan"]["tangential_share_plane_normal"])
+        claims.check(row["interior_valence6_share"] == 1 and u < 0.1 * c_,
+                     "on the regular grid of the plane, against its best-fit plane's normal, the "
+                     "uniform operator drifts far less than the cotangent one",
+                     mesh=row["name"], uniform=u, cotan=c_)
 for row in boundary_rows:
     claims.check(row["fixed"]["area"] > row["free"]["area"]
                  and row["fixed"]["interior_rms"] < 0.7 * row["input_interior_rms"]
@@ -681,5 +726,6 @@ results.save(out_dir, {
     "equilateral": equilateral, "drift": drift, "operator": operator_rows,
     "boundary": boundary_rows, "iterations": iterations, "compare_step": compare_step,
     "growth_tolerance_percent": growth_tolerance_percent, "unstable_grown": unstable_grown,
+    "fold_per_mode": fold_per_mode,
     "claims": claims.summary(),
 }, meshes=[m.record for m in data], parameters=params)

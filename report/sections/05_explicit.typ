@@ -1,4 +1,7 @@
 #import "../lib.typ": *
+// Figures and tables in the flow, each after the paragraph that first cites it: a float moved to
+// the top or bottom of a page cuts the sentence that runs across that page's edge.
+#let nbfig = nbfig.with(placement: none)
 #let R = results("05_explicit")
 #let D = R.display
 #let N = R.results
@@ -71,18 +74,21 @@ $lambda_s$; @tab-stable lists it.
 ) <tab-stable>
 
 *What sets $mu_max$.* On a regular mesh of equilateral triangles of edge $h$ every cotangent
-weight is $1 slash sqrt(3)$ and the highest mode alternates in sign over the three sublattices,
-so $mu_max = 6 slash h^2$ and $lambda_s = h^2 slash 3$; `stable_step` on a flat equilateral patch
+weight is $1 slash sqrt(3)$ and the highest mode is constant on each of the three
+sublattices, with values proportional to $(2, -1, -1)$ (or $(0, 1, -1)$; the two span it), so
+that every vertex's six neighbours average $-1 slash 2$ of its own value and
+$mu_max = 6 slash h^2$ and $lambda_s = h^2 slash 3$; `stable_step` on a flat equilateral patch
 of #EQ.vertices vertices gives $lambda_s slash h^2 =$ #EQ.stable_over_h2. On #c0.short it is
 #C0.stable_over_h2, #TC.below_equilateral times smaller.
 #if not quick [The cause is a single sliver: the top eigenvector puts 90 % of its $M$-energy on
 #TC.vertices_90 vertices and all but #TC.energy_beyond_5 of it on five, around a vertex one of
 whose triangles has angles of #TC.min_angle_at_top° and #TC.max_angle_at_top° (1 % of the mesh's
 triangles have a smallest angle under #TC.mesh_min_angle_p1°, the median is
-#TC.mesh_min_angle_median°); its cotangent weight is #TC.max_weight_at_top, against a median of
-#TC.median_weight. That vertex alone bounds $mu_max$ from below: the Rayleigh quotient of its
-indicator, $-C_(i i) slash M_(i i)$, is #TC.vertex_bound_h2 $slash macron(h)^2$ against $mu_max =$
-#TC.mu_max_h2 $slash macron(h)^2$. On #o0.short there is no sliver: the top mode spreads over
+#TC.mesh_min_angle_median°); the largest cotangent weight of an edge at that vertex is
+#TC.max_weight_at_top, against a median edge weight of #TC.median_weight. That vertex alone
+bounds $mu_max$ from below: the Rayleigh quotient of its indicator, $-C_(i i) slash M_(i i)$, is
+#box[#TC.vertex_bound_h2$slash macron(h)^2$] against $mu_max =$
+#box[#TC.mu_max_h2$slash macron(h)^2$]. On #o0.short there is no sliver: the top mode spreads over
 #TO.vertices_90 vertices whose triangles have angles between #TO.min_angle_at_top° and
 #TO.max_angle_at_top°, and $lambda_s slash macron(h)^2$ is #TO.below_equilateral times below the
 equilateral value.] For the uniform operator $lambda$ is dimensionless and $lambda_s >= 1$ (its
@@ -108,7 +114,6 @@ spectrum is clustered, so the measured rate approaches $|1 - lambda mu_max|$ fro
 the coordinates overflowed; it fell in all the others.
 
 #figure(
-  placement: auto,
   tbl((auto, auto, auto, auto, auto, auto, auto),
     ([mesh], [$lambda$], [$lambda slash lambda_s$], [$lambda slash macron(h)^2$],
      [growth\ predicted], [growth\ measured], [overflow]),
@@ -130,11 +135,26 @@ the coordinates overflowed; it fell in all the others.
 
 With the operator refreshed, as in the original, the unstable runs of the grid do not overflow:
 the first step throws vertices far across the shape and the mesh crumples into the spiky tangle of
-@fig-explicit-grid, and then stays of about that size (largest vertex displacement after #its.at(0) and #last iterations:
+@fig-explicit-grid. At the largest $lambda$ it then stays about that size (largest vertex
+displacement after #its.at(0) and #last iterations:
 #pair(C0.lams.at(0).refreshed.max_displacement_over_diag.at(str(its.at(0))),
 C0.lams.at(0).refreshed.max_displacement_over_diag.at(str(last))) times the bounding-box diagonal
 on #c0.short, #pair(O0.lams.at(0).refreshed.max_displacement_over_diag.at(str(its.at(0))),
 O0.lams.at(0).refreshed.max_displacement_over_diag.at(str(last))) on #o0.short).
+#for (i, info) in N.meshes_info.enumerate() {
+  for (j, row) in info.lams.enumerate() {
+    if j > 0 and row.predicted_unstable {
+      let d = row.refreshed.max_displacement_over_diag
+      let dd = D.meshes_info.at(i).lams.at(j)
+      let grows = d.at(str(last)) > 2 * d.at(str(its.at(0)))
+      [At #dd.over_stable $lambda_s$ on #info.short it #if grows [keeps growing] else [stays about
+      that size], from #dd.refreshed.max_displacement_over_diag.at(str(its.at(0))) to
+      #its.slice(1).map(k => dd.refreshed.max_displacement_over_diag.at(str(k))).join(" to ")
+      diagonals after #its.map(str).join(", ", last: " and ") iterations, and does not overflow
+      either. ]
+    }
+  }
+}
 #if D.unstable_grown.min != none and D.unstable_grown.all_below == "false" [That is not because the
 crumpled mesh has outgrown the limit: after #its.at(0) iterations $lambda$ is still
 #D.unstable_grown.min to #D.unstable_grown.max times the crumpled meshes' own $lambda_s$
@@ -157,8 +177,7 @@ iterations: "changes are not very noticeable within 300 rounds".
   label: <fig-explicit-grid>)
 
 
-*The plane.* The original discusses its figure 14 (both meshes over the grid) in one paragraph
-of §5.2: "for non-closed meshes, this method also presents many problems at the boundaries of the
+*The plane.* The original discusses its figure 14 in one paragraph of §5.2: "for non-closed meshes, this method also presents many problems at the boundaries of the
 mesh", for which it proposes that "we can calculate the laplacian value of boundary points by
 adding some non-existent points based on symmetry", without trying it, and it names no $lambda$
 for the problems. Its two largest $lambda$ are #O0.lams.at(0).over_stable and
@@ -183,15 +202,22 @@ eigenvalues above $2 slash lambda$, counted by inertia (@sec-spectral-impl): aft
 (#WO.at(str(mid)).unstable_percent %) on #o0.short\; after #last, #WC.at(str(last)).unstable_percent %
 against #WO.at(str(last)).unstable_percent %. The folds follow the count. We count a face as
 folded when its normal has turned by more than 90° from that of a smoothed reference surface
-(its creases rounded, so not the clean surface) (one implicit step of #R.parameters.feature_smoothing $macron(h)^2$ with the input's
-operator; the noisy input's own normals are partly folded already, #C0.input.folded_percent % of
-#c0.short's faces against that estimate): after #mid iterations #WC.at(str(mid)).folded_percent %
-of #c0.short's faces are folded and #WO.at(str(mid)).folded_percent % of #o0.short's, after #last
-#WC.at(str(last)).folded_percent % and #WO.at(str(last)).folded_percent %. So @eq-stable holds for
-the mesh it is computed on, and on these two meshes the run that amplifies more modes folds more
-faces: a fraction of a per cent of #c0.short's spectrum, a tenth of the plane's and more. The
-relation is not a proportion (folded faces per amplified mode differ by a factor of ten between
-the meshes), and two meshes do not make a law; the counts on the crumpled meshes come from the
+(one implicit step of #R.parameters.feature_smoothing $macron(h)^2$ with the input's operator,
+which rounds the creases, so not the clean surface). The noisy input's own normals are partly
+folded against it already (#C0.input.folded_faces of #c0.short's #C0.input.faces faces,
+#O0.input.folded_faces of #o0.short's #O0.input.faces), so we count the faces the run folds
+that were not folded in the input: after #mid iterations #WC.at(str(mid)).created on #c0.short
+and #WO.at(str(mid)).created on #o0.short, after #last #WC.at(str(last)).created and
+#WO.at(str(last)).created (#WC.at(str(last)).created_percent % and
+#WO.at(str(last)).created_percent % of the faces). The run at #C0.lams.at(2).over_stable
+$lambda_s$ on #c0.short, which amplifies #C0.lams.at(2).refreshed.watch.at(str(last)).unstable_modes
+modes, folds #C0.lams.at(2).refreshed.watch.at(str(last)).created faces in #last iterations and
+unfolds #C0.lams.at(2).refreshed.watch.at(str(last)).undone of the input's. So @eq-stable holds
+for the mesh it is computed on, and on these two meshes the run that amplifies more modes folds
+more faces, and one that amplifies none folds none. The relation is not a proportion: the faces
+folded per amplified mode are #D.fold_per_mode.map(r => [#r.closed on #c0.short against #r.open
+on #o0.short after #r.iteration iterations (#r.factor times as many)]).join(", "). Two meshes do
+not make a law, and the counts on the crumpled meshes come from the
 same unpivoted factor, whose backward error we measured only on the input (@sec-spectral-impl).]
 
 *The limit itself.* The grid's $lambda$ lie far from $lambda_s$ (its nearest ratios are
@@ -199,20 +225,18 @@ same unpivoted factor, whose backward error we measured only on the input (@sec-
 with 0.9 and 1.1 $lambda_s$ for #last iterations on both meshes. With the operator held, 0.9
 $lambda_s$ damps: the roughness falls to #B(c0.name, "0.9").held.roughness_ratio of the input's on
 #c0.short and #B(o0.name, "0.9").held.roughness_ratio on #o0.short. 1.1 $lambda_s$ diverges at the
-predicted $|1 - 2.2| = 1.2$ per step (measured #B(c0.name, "1.1").held.measured_growth and
-#B(o0.name, "1.1").held.measured_growth), to #B(c0.name, "1.1").held.roughness_ratio and
+predicted $|1 - 2.2| = 1.2$ per step (measured to within a relative
+#B(c0.name, "1.1").held.growth_error on #c0.short and #B(o0.name, "1.1").held.growth_error on
+#o0.short), to #B(c0.name, "1.1").held.roughness_ratio and
 #B(o0.name, "1.1").held.roughness_ratio times the input's roughness. With the operator refreshed
-neither run is safe: on both sides of $lambda_s$ the roughness first falls, then rises again once
-the current mesh's limit has dropped below $lambda$ (after #last iterations $lambda$ is
-#B(c0.name, "0.9").refreshed.lam_over_current_stable times the current limit at 0.9 $lambda_s$ on
-#c0.short, #B(o0.name, "0.9").refreshed.lam_over_current_stable on #o0.short\; @fig-explicit-bracket
-shows all four runs).
+neither run is safe: on both sides of $lambda_s$ the roughness first falls, then rises again, and
+by the end $lambda$ lies beyond the current mesh's limit (after #last iterations
+#B(c0.name, "0.9").refreshed.lam_over_current_stable times it at 0.9 $lambda_s$ on #c0.short,
+#B(o0.name, "0.9").refreshed.lam_over_current_stable on #o0.short). That ratio does not say when
+the rise begins: the good $lambda$ above passes its current limit too and keeps smoothing.
+@fig-explicit-bracket shows the eight runs, four per mesh.
 
-#nbfig("05_explicit", "bracket.png",
-  [Roughness $norm(L_0 P)_M$ (with the input's operator $L_0$) over the input's, along #last
-  iterations at 0.9 and 1.1 $lambda_s$: operator held (solid) and refreshed (dashed). Top:
-  logarithmic axis, every run. Bottom: linear axis, the runs that do not diverge.],
-  label: <fig-explicit-bracket>)
+
 
 == Along the iterations
 
@@ -225,11 +249,7 @@ to #C0.lams.at(1).refreshed.after.at(str(last)).dihedral rad while the volume dr
 #C0.lams.at(1).refreshed.after.at(str(last)).volume of the input's: Laplacian smoothing shrinks, as
 the original saw (§5.2: "the scale of the model will become smaller").
 
-#nbfig("05_explicit", "curves.png",
-  [Measures against the iteration for every $lambda$ of the grid, operator refreshed (legend: $lambda slash
-  lambda_s$), iteration axes logarithmic: volume or area relative to the input (linear, scaled
-  to the stable runs; an unstable run is drawn until it first leaves the axis), mean vertex displacement and RMS distance to the best-fit plane over
-  $macron(h)$ (logarithmic), mean dihedral angle (linear).], label: <fig-explicit-curves>)
+
 
 The mean dihedral angle rewards rounding off #c0.short's real edges as much as removing its noise.
 The clean mesh is unknown, so we tell the two apart on the smoothed reference above: an edge is
@@ -241,6 +261,18 @@ while the sharp edges' falls from #C0.input.features.sharp to
 #C0.lams.at(1).refreshed.features.sharp rad: the creases are rounded off] else [\; #c0.short has
 no sharp edge, so there is no crease to round off]. On the plane, whose truth is flat, the RMS distance to the best-fit plane does this job,
 read together with the area: a plane that collapses also brings it to 0.
+
+#nbfig("05_explicit", "bracket.png",
+  [Roughness $norm(L_0 P)_M$ (with the input's operator $L_0$) over the input's, along #last
+  iterations at 0.9 and 1.1 $lambda_s$: operator held (solid) and refreshed (dashed). Top:
+  logarithmic axis, every run. Bottom: linear axis, the runs that do not diverge.],
+  label: <fig-explicit-bracket>)
+
+#nbfig("05_explicit", "curves.png",
+  [Measures against the iteration for every $lambda$ of the grid, operator refreshed (legend: $lambda slash
+  lambda_s$), iteration axes logarithmic: volume or area relative to the input (linear, scaled
+  to the stable runs; an unstable run is drawn until it first leaves the axis), mean vertex displacement and RMS distance to the best-fit plane over
+  $macron(h)$ (logarithmic), mean dihedral angle (linear).], label: <fig-explicit-curves>)
 
 == Uniform against cotangent, fixed against refreshed, free against fixed boundary
 
@@ -258,15 +290,27 @@ bold(n)) bold(n)$ its part in the tangent planes of the smoothed reference above
 input's normals are ill-defined at the creases), is then
 #drift(0).uniform.tangential_share for the uniform operator against
 #drift(0).cotan.tangential_share for the cotangent one on #c0.short (mean tangential displacement
-#drift(0).uniform.tangential_mean against #drift(0).cotan.tangential_mean $macron(h)$)
-(@fig-explicit-drift). The uniform operator slides vertices towards the mean of their neighbours,
+#drift(0).uniform.tangential_mean against #drift(0).cotan.tangential_mean $macron(h)$\;
+@fig-explicit-drift). The uniform operator slides vertices towards the mean of their neighbours,
 regularising the sampling; $L = M^(-1) C$ moves them along $bold(n)$ up to the discretisation.
-On #o0.short the shares are #drift(1).uniform.tangential_share against
-#drift(1).cotan.tangential_share#if (drift(1).interior_valence6_share == "1" and N.drift.at(1).uniform.tangential_share < 1.2 * N.drift.at(1).cotan.tangential_share) [: it is a regular
-grid, every interior vertex with six neighbours, where the mean of the neighbours is already
-near the vertex's place in the plane, so the uniform operator has nothing to regularise and
-drifts no more than the cotangent one. The drift is the sampling's as much as the
-operator's].
+#let iu = N.drift.at(0).uniform.tangential_share_input_normals
+#let ic = N.drift.at(0).cotan.tangential_share_input_normals
+Measured against the noisy input's own normals instead, the shares are
+#drift(0).uniform.tangential_share_input_normals against
+#drift(0).cotan.tangential_share_input_normals on #c0.short#if (iu > ic) == (N.drift.at(0).uniform.tangential_share > N.drift.at(0).cotan.tangential_share) [: the same order] else [: the order flips].
+#let pu = N.drift.at(1).uniform.tangential_share_plane_normal
+#let pc = N.drift.at(1).cotan.tangential_share_plane_normal
+On #o0.short the normal is known, that of its best-fit plane, and against it the shares are
+#drift(1).uniform.tangential_share_plane_normal for the uniform operator and
+#drift(1).cotan.tangential_share_plane_normal for the cotangent one#if (pu != none and pu < 0.5 * pc) [: the
+order is reversed#if drift(1).interior_valence6_share == "1" [. The plane is a regular grid,
+every interior vertex with six neighbours, so the mean of the neighbours already sits near the
+vertex's place in the plane and the uniform operator moves it across the plane only, while the
+cotangent weights, set by the noisy triangles, slide it along]]. The smoothed reference's
+normals give #drift(1).uniform.tangential_share against #drift(1).cotan.tangential_share there,
+the noisy input's #drift(1).uniform.tangential_share_input_normals against
+#drift(1).cotan.tangential_share_input_normals: on a plane those normals carry the noise. Which
+operator drifts more thus depends on the mesh's sampling; these two meshes show one case each.
 
 #nbfig("05_explicit", "drift.png",
   [Tangential part of the displacement at equal smoothing (mean dihedral angle down to
@@ -285,8 +329,9 @@ of #last and, on these two meshes, is the safer default for denoising.
 // the drift figure first, so that the paragraph below is not cut by it
 #place.flush()
 
-*The boundary.* With the operator refreshed, as in the grid, holding the #BD.boundary_vertices
-boundary vertices of #o0.short fixed keeps the
+*The boundary.* With the operator refreshed, as in the grid, but at half the stable step
+($lambda = #D.compare_step lambda_s$, not a $lambda$ of the grid), holding the
+#BD.boundary_vertices boundary vertices of #o0.short fixed keeps the
 area at #BD.fixed.area of the input's (free: #BD.free.area) and the dihedral angle at
 #BD.fixed.dihedral (free: #BD.free.dihedral), with no ghost vertices. A fixed boundary also keeps
 its own noise: the RMS distance to the best-fit plane falls from #O0.input.plane_rms to
@@ -308,10 +353,16 @@ its own noise: the RMS distance to the best-fit plane falls from #O0.input.plane
 - The blow-ups were judged by eye; they are predicted by @eq-stable, before running, and
   confirmed at the predicted rate (@tab-explicit-predict), on both sides of the limit
   (@fig-explicit-bracket).
-- "Different meshes need different λ" follows from λ being a length²; $lambda_s$ (and
-  $lambda slash macron(h)^2$) make the choice transferable.
+- The original's "for different meshes, we need to choose different lambda values" (§5.2)
+  follows from $lambda$ being a length²; $lambda_s$ (and $lambda slash macron(h)^2$) make the
+  choice transferable.
 - The plane's "problems at the boundaries" (the original's figure 14) are instability at its two
-  larger $lambda$; at the smallest the real boundary effect appears: a free boundary contracting
-  under a refreshed operator until the current limit falls below $lambda$, which fixing the
-  boundary removes.
-- The uniform operator's drift, asserted in the original, is measured here at equal smoothing.
+  larger $lambda$; at the smallest the real boundary effect appears: a free boundary contracts,
+  with the operator held as well as refreshed, and with the refreshed one the mesh also grows
+  spikes at the boundary and tangles. Holding the boundary fixed removes both in the run we made
+  (at half the stable step, refreshed).
+- The uniform operator's drift, asserted in the original, is measured here at equal smoothing:
+  on #c0.short it is #drift(0).uniform.tangential_share of the displacement against the cotangent
+  operator's #drift(0).cotan.tangential_share#if (N.drift.at(1).uniform.tangential_share_plane_normal != none and N.drift.at(1).uniform.tangential_share_plane_normal < 0.5 * N.drift.at(1).cotan.tangential_share_plane_normal) [, while on the regular grid of #o0.short the
+  cotangent operator is the one that drifts along the plane]; it is the sampling's as much as
+  the operator's.
