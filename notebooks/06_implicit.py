@@ -46,6 +46,7 @@ explicit_step = 0.5  # λ / λ_s of the explicit run in that comparison
 taubin_pairs = [[0.5, -0.53], [0.63, -0.6678], [0.5, -0.505]]
 taubin_match_pairs = [300, 600, 1200, 2400, 4800, 9600]  # the first pair run on to these counts
 gain_points = [0.2]  # where the gains are quoted, in y (λ_s times the eigenvalue)
+noise_spectrum_max_vertices = 8000  # the noise's spectrum by a dense eigendecomposition up to here
 feature_smoothing = 3.0  # h̄² of the implicit step that tells sharp edges from flat ones
 sharp_angle = 20.0  # degrees on that smoothed copy: above, a sharp edge
 flat_angle = 5.0  # below, a flat one
@@ -369,7 +370,9 @@ boundary_rows
 
 # %%
 def taubin_label(pair):
-    return f"Taubin {results.format_number(pair[0])}|{results.format_number(pair[1])}"
+    """"Taubin 0.63|−0.6678": four digits, so that 1/a + 1/b of the label is the pass band."""
+    return (f"Taubin {results.format_number(pair[0], sig=4)}|"
+            f"{results.format_number(pair[1], sig=4)}")
 
 
 class _Matched(Exception):
@@ -394,7 +397,7 @@ for m in data:
             m.V, m.F, p[0] * lam_s, p[1] * lam_s, n, update=False) for p in taubin_pairs},
     }
     row = {"name": m.name, "T_over_stable": equal_time, "T_over_h2": T / info[m.name]["h2"],
-           "explicit_iterations": n_exp}
+           "explicit_iterations": n_exp, "taubin_steps": 2 * n_exp}  # a pair is two steps
     results_P = {}
     for label, fn in settings.items():
         t0 = time.process_time()
@@ -407,6 +410,7 @@ for m in data:
     for label, P in results_P.items():  # how far each lands from the explicit result
         row[label]["from_explicit"] = float(
             np.linalg.norm(P - results_P["explicit"], axis=1).mean() / h)
+        row[label]["dihedral_over_explicit"] = row[label]["dihedral"] / row["explicit"]["dihedral"]
     # Taubin at equal strength, not equal count: the first pair (operator held, as above) run on
     # until its flat edges' mean dihedral angle is down to the explicit run's, checked at
     # doubling pair counts.
@@ -494,6 +498,53 @@ for m in data:
     spectrum.append({"name": m.name, "share_below": below,
                      "in_pass_band": [below[str(round(b["y_pass_band"], 4))] for b in pass_band]})
 
+# Where the noise's M-energy lies on the same axis: a share of the modes is not a share of the
+# noise. The full eigendecomposition (dense, M^-½(−C)M^-½) of each mesh up to
+# `noise_spectrum_max_vertices`; the noise is the input minus its smoothed reference (a high-pass
+# by construction: the reference keeps the modes below y ≈ λs/(3 h̄²) half), and on an open mesh
+# also the signed distance to its best-fit plane (the noise itself when the truth is a plane).
+import scipy.linalg  # noqa: E402
+from meshlap import operators  # noqa: E402
+
+
+def plane_offsets(P):
+    X = P - P.mean(axis=0)
+    return (X @ np.linalg.svd(X, full_matrices=False)[2][-1])[:, None]
+
+
+noise = []
+for m in data:
+    if len(m.V) > noise_spectrum_max_vertices:
+        print(f"{m.short_name}: {len(m.V)} vertices, over noise_spectrum_max_vertices: skipped")
+        noise.append(None)
+        continue
+    lam_s = info[m.name]["stable_step"]
+    C, M = operators.laplace_beltrami(m.V, m.F)
+    root = np.sqrt(M.diagonal())
+    mu, U = scipy.linalg.eigh((-C).toarray() / root[:, None] / root[None, :])
+    yk = lam_s * np.clip(mu, 0.0, None)
+    fields = {"reference": m.V - reference[m.name]}
+    if not info[m.name]["closed"]:
+        fields["plane"] = plane_offsets(m.V)
+    row = {"name": m.name, "modes": len(mu), "y_max": float(yk.max())}
+    for key, f in fields.items():
+        energy = np.sum((U.T @ (root[:, None] * f)) ** 2, axis=1)  # (φ_k^T M f)², all columns
+        total = float(energy.sum())
+        kept = {}
+        for label, fn in (("explicit", lambda y: (1 - explicit_step * y) ** n_exp),
+                          ("implicit, 1 step", lambda y: 1.0 / (1 + equal_time * y)),
+                          ("implicit, 10 steps", lambda y: (1 + equal_time * y / 10) ** -10.0),
+                          *((taubin_label(p), lambda y, p=p: ((1 - p[0] * y) * (1 - p[1] * y))
+                             ** n_exp) for p in taubin_pairs)):
+            kept[label] = float(np.sum(fn(yk) ** 2 * energy) / total)  # M-energy left
+        row[key] = {"share_below": {str(g): float(energy[yk < g].sum() / total) for g in marks},
+                    "in_pass_band": [float(energy[yk < b["y_pass_band"]].sum() / total)
+                                     for b in pass_band],
+                    "kept": kept,
+                    "curve": [[float(g), float(energy[yk < g].sum() / total)]
+                              for g in np.geomspace(1e-3, 2.0, 60)]}
+    noise.append(row)
+
 from matplotlib.figure import Figure  # noqa: E402
 
 fig = Figure(figsize=(6.3, 3.0))
@@ -508,18 +559,26 @@ ax.set_xscale("log")
 ax.set_xlabel(r"$y = \lambda_s \mu$", fontsize=8)
 ax.set_ylabel(f"gain after equal time {results.format_number(equal_time)} $\\lambda_s$", fontsize=8)
 ax.legend(fontsize=7, frameon=False, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.28))
-for m, s in zip(data, spectrum, strict=True):
+for k, (m, s) in enumerate(zip(data, spectrum, strict=True)):
     known = [(float(g), share) for g, share in s["share_below"].items() if share is not None]
-    ax2.plot(*zip(*known, strict=True), marker="o", ms=3, lw=1.2, label=m.short_name)
+    ax2.plot(*zip(*known, strict=True), marker="o", ms=3, lw=1.2, color=f"C{k}",
+             label=f"{m.short_name}: modes")
+    if noise[k] is not None:  # the noise's M-energy, dashed (the plane's own offsets dotted)
+        for key, ls in (("reference", "--"), ("plane", ":")):
+            if key in noise[k]:
+                ax2.plot(*zip(*noise[k][key]["curve"], strict=True), color=f"C{k}", ls=ls, lw=1.2,
+                         label=f"{m.short_name}: noise" + (", plane offsets" if key == "plane"
+                                                           else ""))
 ax2.set_xscale("log")
 ax2.set_xlabel(r"$y = \lambda_s \mu$", fontsize=8)
-ax2.set_ylabel("share of the modes below y", fontsize=8)
-ax2.legend(fontsize=7, frameon=False)
+ax2.set_ylabel("share below y", fontsize=8)
+ax2.legend(fontsize=7, frameon=False, loc="upper center", bbox_to_anchor=(0.5, -0.28), ncol=1)
 for a in (ax, ax2):
     a.tick_params(labelsize=8)
 fig.tight_layout()
 figures.save_figure(fig, f"{out_dir}/gains.png")
-pass_band, spectrum
+pass_band, spectrum, [None if r is None else {k: v for k, v in r.items() if k != "curve"}
+                      for r in noise]
 
 # %% [markdown]
 # The report's sentences that rest on these numbers, checked: on the report's own build a claim
@@ -625,11 +684,31 @@ for row in equal_rows:
                      "at equal time the implicit runs leave more roughness than the explicit one",
                      mesh=row["name"], dihedral=[exp["dihedral"], ten["dihedral"],
                                                  one["dihedral"]])
+    claims.check(ten["from_explicit"] < 0.05, "ten fixed-operator implicit steps land within a "
+                 "twentieth of an edge of the explicit run", mesh=row["name"],
+                 ten=ten["from_explicit"])
+    if not quick:  # "better smoothing" judged mesh by mesh: flat edges, creases, size, plane
+        if info[row["name"]]["closed"]:
+            claims.check(abs(one["features"]["flat"] / exp["features"]["flat"] - 1) < 0.05
+                         and one["features"]["sharp"] > 1.2 * exp["features"]["sharp"]
+                         and one[size] > exp[size],
+                         "on the closed mesh one implicit step leaves the flat edges as smooth as "
+                         "the explicit run, the creases sharper and the volume larger",
+                         mesh=row["name"], flat=[one["features"]["flat"], exp["features"]["flat"]],
+                         sharp=[one["features"]["sharp"], exp["features"]["sharp"]],
+                         size=[one[size], exp[size]])
+        else:
+            claims.check(one["features"]["flat"] > 2 * exp["features"]["flat"]
+                         and one["plane_rms"] > exp["plane_rms"],
+                         "on the plane one implicit step leaves more noise than the explicit run "
+                         "(flat edges and distance to the best-fit plane)", mesh=row["name"],
+                         flat=[one["features"]["flat"], exp["features"]["flat"]],
+                         plane_rms=[one["plane_rms"], exp["plane_rms"]])
     first = row[taubin_label(taubin_pairs[0])]
     claims.check(abs(1 - first[size]) < 0.5 * abs(1 - exp[size]),
                  "Taubin keeps the size far better than plain Laplacian smoothing",
                  mesh=row["name"], taubin=first[size], explicit=exp[size])
-    if info[row["name"]]["closed"] and not quick:  # (the quick sphere's noise is all removed)
+    if not quick:  # (the quick sphere's noise is all removed)
         claims.check(all(row[taubin_label(p)]["dihedral"] > 1.5 * exp["dihedral"]
                          for p in taubin_pairs),
                      "every Taubin pair removes less of the noise than explicit smoothing at "
@@ -640,6 +719,33 @@ claims.check(all(b[f"gain_{gain_points[0]}"] > 1e-3 for b in pass_band)
              "at y = 0.2 every Taubin pair keeps a sizeable share of the mode after 300 pairs, "
              "explicit smoothing almost none", taubin=[b[f"gain_{gain_points[0]}"]
                                                        for b in pass_band])
+if not quick and len(equal_rows) == 2 and noise[1] is not None and "plane" in noise[1]:
+    # the plane's noise is smooth: its offsets put most of their energy in the pass band
+    pl, t0 = noise[1]["plane"], taubin_label(taubin_pairs[0])
+    claims.check(pl["in_pass_band"][0] > 5 * spectrum[1]["in_pass_band"][0]
+                 and pl["kept"][t0] > 0.5 and pl["kept"]["explicit"] < 0.2,
+                 "the plane's offsets from its best-fit plane lie mostly below the pass band, "
+                 "where few of its modes lie; the first pair keeps most of their energy, the "
+                 "explicit run little", energy=pl["in_pass_band"][0],
+                 modes=spectrum[1]["in_pass_band"][0], kept=[pl["kept"][t0], pl["kept"]["explicit"]])
+    e0, e1 = equal_rows
+    claims.check(e1[t0]["dihedral_over_explicit"] > e0[t0]["dihedral_over_explicit"]
+                 and e1["taubin_matched"]["matched"] is None
+                 and e1["taubin_matched"]["flat_at_max"] > e1[t0]["features"]["flat"],
+                 "relative to explicit smoothing the first pair does worse on the plane than on "
+                 "fandisk, and run on it gets worse there too",
+                 ratio=[e0[t0]["dihedral_over_explicit"], e1[t0]["dihedral_over_explicit"]])
+for row in equal_rows if not quick else []:  # ten refreshed steps: a curvature flow
+    ref, size = row["implicit, 10 refreshed"], "volume" if info[row["name"]]["closed"] else "area"
+    linear = [row[k] for k in ("explicit", "implicit, 1 step", "implicit, 10 steps")]
+    if info[row["name"]]["closed"]:
+        claims.check(ref["features"]["sharp"] < min(r["features"]["sharp"] for r in linear)
+                     and ref[size] < min(r[size] for r in linear),
+                     "ten refreshed steps round the creases most and shrink most",
+                     mesh=row["name"], sharp=ref["features"]["sharp"], size=ref[size])
+    else:
+        claims.check(ref[size] < 0.05, "ten refreshed steps collapse the plane",
+                     mesh=row["name"], area=ref[size])
 if not quick:
     s0 = spectrum[0]["share_below"]
     claims.check(s0[str(gain_points[0])] > 0.5,
@@ -653,6 +759,6 @@ results.save(out_dir, {
     "taubin_pairs": taubin_pairs, "taubin_labels": [taubin_label(p) for p in taubin_pairs],
     "explicit_step": explicit_step, "pass_band": pass_band, "gains_at": at_points,
     "spectrum": spectrum, "gains_ordered": ordered, "kept_size_error_max": max(kept_errors),
-    "gain_constants": gain_constants,
+    "gain_constants": gain_constants, "noise_spectrum": noise,
     "claims": claims.summary(),
 }, meshes=[m.record for m in data], parameters=params)
