@@ -600,9 +600,9 @@ claims.check(checks["floor_max"] < 0.5 * eigen_tol and residual < eigen_tol,
              "on this mesh the rounding floor is under tol at every pair, so tol alone decides",
              floor=checks["floor_max"], residual=residual)
 rms = [r["rms_M"] for r in curve]
-claims.check(all(b <= a for a, b in zip(rms, rms[1:], strict=False)),
-             "the projection's RMS vertex distance falls at every k, as its M-norm error must",
-             rms=rms)
+# the RMS weighs vertices equally, the M-norm by area: it need not fall at every k (the text says
+# which it does here)
+rms_monotone = all(b <= a * (1 + 1e-6) for a, b in zip(rms, rms[1:], strict=False))
 claims.check(curve[-1]["rms_M"] < curve[0]["rms_M"] / 5,
              "with M the reconstruction error falls with k", first=curve[0]["rms_M"],
              last=curve[-1]["rms_M"])
@@ -656,4 +656,5 @@ results.save(out_dir, {
     "at_k_max": curve[-1], "claims": claims.summary(),
     # the M-norm error is not plotted: it lies on the RMS curve, within this relative distance
     "m_norm_vs_rms_max": max(abs(r["m_norm"] / r["rms_M"] - 1) for r in curve),
+    "rms_monotone": rms_monotone,
 }, meshes=[data.record], parameters=params)

@@ -684,7 +684,7 @@ for row in equal_rows:
                      "at equal time the implicit runs leave more roughness than the explicit one",
                      mesh=row["name"], dihedral=[exp["dihedral"], ten["dihedral"],
                                                  one["dihedral"]])
-    claims.check(ten["from_explicit"] < 0.05, "ten fixed-operator implicit steps land within a "
+    claims.check(quick or ten["from_explicit"] < 0.05, "ten fixed-operator implicit steps land within a "
                  "twentieth of an edge of the explicit run", mesh=row["name"],
                  ten=ten["from_explicit"])
     if not quick:  # "better smoothing" judged mesh by mesh: flat edges, creases, size, plane

@@ -1,11 +1,14 @@
 #import "../lib.typ": *
-// Figures and tables in the flow, each after the paragraph that first cites it: a float moved to
-// the top or bottom of a page cuts the sentence that runs across that page's edge.
-#let nbfig = nbfig.with(placement: none)
 #let R = results("04_spectral")
 #let D = R.display
 #let P = R.parameters
 #let quick = P.quick
+// In the full report every figure and table sits in the flow, after the paragraph that first
+// cites it: a float moved to the top or bottom of a page cuts the sentence that runs across that
+// page's edge, and the placement of these sections was tuned so that no page is left more than a
+// fifth blank. The quick build's text and figures differ, so there they float (auto).
+#let flow = if quick { auto } else { none }
+#let nbfig = nbfig.with(placement: flow)
 // Machine-dependent timings live apart from the deterministic results.json.
 #let T = json(figdir + "/04_spectral/timings.json").display
 #let L = D.sphere.last()
@@ -153,8 +156,10 @@ below it the original's sum $sum_(i < k) (x^top phi_i) phi_i$, which leaves out 
 distance falls from #D.curve.first().rms_M (at $k = 1$) to #K.rms_M of the bounding-box diagonal
 at $k =$ #K.k (@fig-error, left), and the one-sided Hausdorff distance to #(K.hausdorff_M). The
 $M$-norm error $norm(X - X_k)_M$, which a projection must decrease, decreases at every $k$ (the
-notebook asserts it; it is not plotted, since it lies on the RMS curve: the two differ by at
-most #D.m_norm_vs_rms_max relative here), and so does the RMS distance; the one-sided
+notebook asserts it; it is not plotted: it differs from the RMS distance by at most
+#D.m_norm_vs_rms_max relative here)#if D.rms_monotone == "true" [, and the RMS distance grows at no $k$ either] else [\;
+the RMS distance, which weighs every vertex alike, need not fall at every $k$ and does not
+here]; the one-sided
 Hausdorff distance, which the projection does not minimise, need not#if HI != none [: it rises
 from #D.curve.at(HI).hausdorff_M at $k =$ #D.curve.at(HI).k to #D.curve.at(HI + 1).hausdorff_M
 at $k =$ #D.curve.at(HI + 1).k].
@@ -206,6 +211,7 @@ a discrete operator with negative weights, but it holds here#if D.nodal_at_bound
 far below it. By then the oscillation is on the scale of the mesh's limbs, which it rings along.
 
 #figure(
+  placement: flow,
   grid(columns: 2, gutter: 6pt,
     image(figdir + "/04_spectral/ringing_step.png"),
     image(figdir + "/04_spectral/ringing_shape.png")),
@@ -259,6 +265,7 @@ area estimation in constructing the matrix M is not accurate enough". Neither ex
 construction differs from the original's in its areas (its mass is $2 A_i$ with barycentric
 $A_i$, `vetrices_ares / 3 * 2` in its appendix, against its $C$ without the ½; ours are mixed
 Voronoi areas), but used as the projection @eq-proj it gives an $M$-norm error that decreases
-at every $k$ (asserted by the notebook; the RMS distance of @fig-error, left, falls with it),
+at every $k$ (asserted by the notebook#if D.rms_monotone == "true" [; the RMS distance of
+@fig-error, left, does not grow either]),
 and so would the original's areas: for any positive diagonal $M$ the
 $M$-orthogonal projection's $M$-norm error cannot grow with $k$. The missing $M$ does.

@@ -1,11 +1,14 @@
 #import "../lib.typ": *
-// Figures and tables in the flow, each after the paragraph that first cites it: a float moved to
-// the top or bottom of a page cuts the sentence that runs across that page's edge.
-#let nbfig = nbfig.with(placement: none)
 #let R = results("05_explicit")
 #let D = R.display
 #let N = R.results
 #let quick = R.parameters.quick
+// In the full report every figure and table sits in the flow, after the paragraph that first
+// cites it: a float moved to the top or bottom of a page cuts the sentence that runs across that
+// page's edge, and the placement of these sections was tuned so that no page is left more than a
+// fifth blank. The quick build's text and figures differ, so there they float (auto).
+#let flow = if quick { auto } else { none }
+#let nbfig = nbfig.with(placement: flow)
 // The closed mesh first, the open one second (fandisk_ns and plane_ns in the full build).
 #let C0 = D.meshes_info.at(0)
 #let O0 = D.meshes_info.at(1)
@@ -114,6 +117,7 @@ spectrum is clustered, so the measured rate approaches $|1 - lambda mu_max|$ fro
 the coordinates overflowed; it fell in all the others.
 
 #figure(
+  placement: flow,
   tbl((auto, auto, auto, auto, auto, auto, auto),
     ([mesh], [$lambda$], [$lambda slash lambda_s$], [$lambda slash macron(h)^2$],
      [growth\ predicted], [growth\ measured], [overflow]),

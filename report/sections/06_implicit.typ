@@ -1,11 +1,14 @@
 #import "../lib.typ": *
-// Figures and tables in the flow, each after the paragraph that first cites it: a float moved to
-// the top or bottom of a page cuts the sentence that runs across that page's edge.
-#let nbfig = nbfig.with(placement: none)
 #let R = results("06_implicit")
 #let D = R.display
 #let N = R.results
 #let quick = R.parameters.quick
+// In the full report every figure and table sits in the flow, after the paragraph that first
+// cites it: a float moved to the top or bottom of a page cuts the sentence that runs across that
+// page's edge, and the placement of these sections was tuned so that no page is left more than a
+// fifth blank. The quick build's text and figures differ, so there they float (auto).
+#let flow = if quick { auto } else { none }
+#let nbfig = nbfig.with(placement: flow)
 #let T6 = json(figdir + "/06_implicit/timings.json").display
 #let C0 = D.meshes_info.at(0)
 #let O0 = D.meshes_info.at(1)
@@ -197,6 +200,7 @@ and with the area kept the contracting boundary pinches faces to zero area by st
 #V(o0.name, 1).fixed_free.area without).]
 
 #figure(
+  placement: flow,
   tbl((auto, auto, auto, auto, auto, auto),
     ([mesh], [$lambda slash macron(h)^2$], [refreshed], [refreshed, kept], [fixed],
      [fixed, kept]),
@@ -285,6 +289,7 @@ units of $lambda_s$, which one sliver sets (@sec-explicit). The Taubin rows ther
 these pairs do in #E0.explicit_iterations pairs, not how much noise the method can remove.
 
 #figure(
+  placement: if quick { top } else { none },
   tbl((auto, auto, auto, auto, auto, auto, auto, auto),
     ([mesh], [method], [dihedral], [flat], [sharp], [size], [from explicit ($macron(h)$)],
      [CPU (s)]),
@@ -446,4 +451,4 @@ they collapse the plane (area #E1T.at("implicit, 10 refreshed").area, dihedral
   comparisons of methods are measured on these two.
 
 // Section 7 on a page of its own: its floats are laid out for that start, not for where 6 ends.
-#pagebreak(weak: true)
+#if not quick { pagebreak(weak: true) }
