@@ -116,26 +116,7 @@ within #D.growth_tolerance_percent % (measured over the last finite steps; the t
 spectrum is clustered, so the measured rate approaches $|1 - lambda mu_max|$ from below), until
 the coordinates overflowed; it fell in all the others.
 
-#figure(
-  placement: flow,
-  tbl((auto, auto, auto, auto, auto, auto, auto),
-    ([mesh], [$lambda$], [$lambda slash lambda_s$], [$lambda slash macron(h)^2$],
-     [growth\ predicted], [growth\ measured], [overflow]),
-    ..range(D.confirm.len()).map(k => {
-      let r = D.confirm.at(k)
-      let info = D.meshes_info.find(i => i.name == r.name)
-      let row = info.lams.find(l => l.lam == r.lam)
-      (info.short, r.lam, r.over_stable, row.over_h2,
-       if r.predicted_unstable == "true" [#r.predicted_growth per step] else [none],
-       if r.grew == "true" [#r.measured_growth per step] else [none (#r.roughness_ratio overall)],
-       if r.overflow_iteration == none [—] else [it. #r.overflow_iteration])
-    }).flatten()),
-  caption: [Each $lambda$ of the grid against the stability limit, and the prediction checked
-  with the input's operator held fixed: growth of the roughness $norm(L P)_M$ per step for
-  $lambda > lambda_s$ (predicted $|1 - 2 lambda slash lambda_s|$), its overall change otherwise,
-  and the iteration at which the coordinates grew too large to measure (their extent
-  overflowed).],
-) <tab-explicit-predict>
+
 
 With the operator refreshed, as in the original, the unstable runs of the grid do not overflow:
 the first step throws vertices far across the shape and the mesh crumples into the spiky tangle of
@@ -172,6 +153,27 @@ on #c0.short the flow smooths visibly — the original's "good choice of lambda"
 $#C0.lams.at(2).over_stable lambda_s$ it moves the vertices by
 #C0.lams.at(2).refreshed.after.at(str(last)).displacement $macron(h)$ on average in #last
 iterations: "changes are not very noticeable within 300 rounds".
+
+#figure(
+  placement: flow,
+  tbl((auto, auto, auto, auto, auto, auto, auto),
+    ([mesh], [$lambda$], [$lambda slash lambda_s$], [$lambda slash macron(h)^2$],
+     [growth\ predicted], [growth\ measured], [overflow]),
+    ..range(D.confirm.len()).map(k => {
+      let r = D.confirm.at(k)
+      let info = D.meshes_info.find(i => i.name == r.name)
+      let row = info.lams.find(l => l.lam == r.lam)
+      (info.short, r.lam, r.over_stable, row.over_h2,
+       if r.predicted_unstable == "true" [#r.predicted_growth per step] else [none],
+       if r.grew == "true" [#r.measured_growth per step] else [none (#r.roughness_ratio overall)],
+       if r.overflow_iteration == none [—] else [it. #r.overflow_iteration])
+    }).flatten()),
+  caption: [Each $lambda$ of the grid against the stability limit, and the prediction checked
+  with the input's operator held fixed: growth of the roughness $norm(L P)_M$ per step for
+  $lambda > lambda_s$ (predicted $|1 - 2 lambda slash lambda_s|$), its overall change otherwise,
+  and the iteration at which the coordinates grew too large to measure (their extent
+  overflowed).],
+) <tab-explicit-predict>
 
 #nbfig("05_explicit", "grid.png",
   [Explicit smoothing with the operator refreshed every iteration, #c0.short (left three
