@@ -202,7 +202,7 @@ def test_pdf_numbers_equal_the_results(build):
     wanted += [t4["eigenbasis_cpu_s"], t4["eigenbasis_small_cpu_s"], d4["checks"]["floor_max"]]
     d5 = json.loads((fig / "05_explicit" / "results.json").read_text())["display"]
     wanted += [d5["equilateral"]["stable_over_h2"], d5["drift"][0]["uniform"]["tangential_share"],
-               d5["bracket"][1]["held"]["measured_growth"],
+               d5["bracket"][1]["held"]["growth_error"],
                d5["boundary"][0]["fixed"]["interior_rms"]]
     d6 = json.loads((fig / "06_implicit" / "results.json").read_text())["display"]
     wanted += [d6["kept_size_error_max"], d6["pass_band"][0]["y_pass_band"],
