@@ -9,7 +9,18 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from meshlap import denoise, metrics, noise, operators, shapes, smoothing, solvers, topology
+from meshlap import (
+    blind,
+    denoise,
+    metrics,
+    noise,
+    operators,
+    shapes,
+    smoothing,
+    solvers,
+    sure,
+    topology,
+)
 from meshlap.geometry import bounding_box_diagonal, face_normals, mean_edge_length
 
 FILTERS = {"sun2007": denoise.sun2007, "bilateral_normal": denoise.bilateral_normal,
@@ -239,17 +250,71 @@ def test_blind_denoising_of_a_noisy_sphere_improves_rms_and_normals(method, smal
     assert after.mean() < 0.8 * before.mean()
 
 
+@pytest.mark.parametrize("method", denoise.METHODS)
+def test_blind_keys_are_the_keys_the_rule_sets(method, small_noisy_sphere):
+    _, F, Vn = small_noisy_sphere
+    assert blind.blind_keys(method) == set(denoise.blind_parameters(Vn, F, method))
+
+
 def test_blind_strength_grows_with_the_noise():
     V, F = shapes.ellipsoid(subdivisions=4)
     low, high = (noise.add_gaussian_noise(V, F, x, seed=0, relative_to="edge")
                  for x in (0.1, 0.5))
-    for method, key in (("implicit", "lam"), ("heat", "t"), ("explicit", "t"),
-                        ("bilateral", "sigma_s")):
+    # (the filters' SURE picks are two parameters at once, and need not grow one by one)
+    for method, key in (("implicit", "lam"), ("heat", "t"), ("explicit", "t")):
         assert (denoise.blind_parameters(low, F, method)[key]
                 <= denoise.blind_parameters(high, F, method)[key]), method
-    # a lower threshold averages across larger normal differences
-    assert (denoise.blind_parameters(high, F, "sun2007")["threshold"]
-            <= denoise.blind_parameters(low, F, "sun2007")["threshold"])
+
+
+def test_sure_pick_is_the_vertex_of_the_parabola_in_log_lambda():
+    lam0 = 2.0**0.3
+    grid = [2.0**k for k in range(-3, 4)]
+    curve = {"points": [{"lam": g} for g in grid], "sigma": 0.0, "n": 10,
+             "residual": np.array([(np.log(g) - np.log(lam0)) ** 2 + 5.0 for g in grid]),
+             "div": np.zeros(len(grid))}
+    assert blind.sure_pick(curve, 1.0)["lam"] == pytest.approx(lam0, rel=1e-12)
+    # at an end of the grid, that end; a two-parameter pick is a grid point
+    curve["residual"] = np.arange(len(grid), dtype=float)
+    assert blind.sure_pick(curve, 1.0) == {"lam": grid[0]}
+    # κ weighs the divergence: a larger κ moves the pick to the smoother setting
+    curve = {"points": [{"lam": 1.0}, {"lam": 2.0}], "sigma": 1.0, "n": 10,
+             "residual": np.array([1.0, 3.0]), "div": np.array([5.0, 4.0])}
+    assert blind.sure_pick(curve, 1.0) == {"lam": 1.0}
+    assert blind.sure_pick(curve, 1.5) == {"lam": 2.0}
+
+
+@pytest.mark.parametrize("direction", noise.DIRECTIONS)
+def test_sure_tracks_the_true_normal_risk_of_implicit_smoothing(direction):
+    V, F = shapes.sphere(subdivisions=3)
+    lbar = mean_edge_length(V, F)
+    Vn = noise.add_gaussian_noise(V, F, 0.4 * lbar / bounding_box_diagonal(V), seed=3,
+                                  direction=direction)
+    curve = blind.sure_curve(Vn, F, "implicit")
+    N = sure.pilot_normals(Vn, F)
+    true = np.array([np.sum(np.einsum("ij,ij->i", denoise.denoise(Vn, F, "implicit", **p) - V,
+                                      N) ** 2) for p in curve["points"]])
+    est = sure.risk(curve["residual"], curve["div"], curve["sigma"], curve["n"])
+    # the estimate's least risk is within one grid step (a factor 2 in λ) of the true one's
+    # and its risk there within 15 % of the true least risk (the risk spans 10× and more)
+    assert abs(int(np.argmin(est)) - int(np.argmin(true))) <= 1
+    assert true[int(np.argmin(est))] <= 1.15 * true.min()
+    assert true.max() > 10 * true.min()
+
+
+def test_implicit_step_keeps_a_closed_volume_and_does_not_rescale_an_open_mesh():
+    V, F = shapes.sphere(subdivisions=3)
+    Vn = noise.add_gaussian_noise(V, F, 0.01, seed=1)
+    P = blind.implicit_step(Vn, F, 1e-2)
+    assert metrics.enclosed_volume(P, F) == pytest.approx(metrics.enclosed_volume(Vn, F),
+                                                         rel=1e-10)
+    V, F = shapes.cylinder_open(nu=24, nv=8)
+    Vn = noise.add_gaussian_noise(V, F, 0.01, seed=1)
+    # noise adds area: keeping the noisy area would inflate the result
+    assert topology.boundary_edges(F).size
+    P = blind.implicit_step(Vn, F, 1e-2)
+    assert np.array_equal(P, smoothing.implicit(Vn, F, 1e-2, 1, update=False,
+                                                preserve_volume=False))
+    assert np.array_equal(denoise.denoise(Vn, F, "implicit", lam=1e-2), P)
 
 
 def test_given_parameters_override_the_blind_ones(small_noisy_sphere):

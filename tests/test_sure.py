@@ -100,6 +100,21 @@ def test_mc_divergence_of_a_linear_map_is_its_probes_quadratic_form(sphere):
     div = sure.mc_divergence(P, [S @ (V + eps * B[:, [k]] * N) for k in range(3)], N, B, eps)
     T = S * (N @ N.T)  # the normal-to-normal block: T_ij = S_ij n_i · n_j
     assert div == pytest.approx(float(np.mean(np.einsum("ik,ij,jk->k", B, T, B))), rel=1e-9)
+    # the central difference of a linear map is the same number
+    minus = [S @ (V - eps * B[:, [k]] * N) for k in range(3)]
+    plus = [S @ (V + eps * B[:, [k]] * N) for k in range(3)]
+    assert sure.mc_divergence(minus, plus, N, B, 2 * eps) == pytest.approx(div, rel=1e-9)
+    # and of a quadratic map it is exact, where the one-sided difference is off by O(ε)
+    def quad(Y):
+        return Y + 0.5 * (Y * Y)
+
+    exact = float(np.mean(np.einsum("ik,ij,ij,ik->k", B, N * (1.0 + V), N, B)))
+    one_sided = sure.mc_divergence(quad(V), [quad(V + eps * B[:, [k]] * N) for k in range(3)],
+                                   N, B, eps)
+    central = sure.mc_divergence([quad(V - eps * B[:, [k]] * N) for k in range(3)],
+                                 [quad(V + eps * B[:, [k]] * N) for k in range(3)], N, B, 2 * eps)
+    assert abs(central - exact) < 1e-9
+    assert abs(one_sided - exact) > 1e-3  # ε/2 Σ b_i Σ_c n_ic³: of order ε
     # over many probes its mean is tr T = tr S (n_i · n_i = 1)
     B = sure.rademacher(n, 2000, seed=4)
     many = np.mean(np.einsum("ik,ij,jk->k", B, T, B))
@@ -132,6 +147,8 @@ def test_bad_input_gives_one_line(sphere):
     B = sure.rademacher(len(V), 2)
     with pytest.raises(ValueError, match=r"^perturbed: 1 runs for 2 probes$"):
         sure.mc_divergence(V, [V], N, B, 0.1)
+    with pytest.raises(ValueError, match=r"^P: 1 runs for 2 probes$"):
+        sure.mc_divergence([V], [V, V], N, B, 0.1)
     with pytest.raises(ValueError, match=r"^eps: "):
         sure.mc_divergence(V, [V, V], N, B, 0.0)
     with pytest.raises(ValueError, match=r"^apply: returned shape"):

@@ -3,14 +3,22 @@
 :func:`noise_estimate` reads three numbers off the noisy mesh: the noise level ``σ̂`` (the
 normal component of the umbrella residual, :func:`meshlap.noise.estimate_noise_sigma`), its
 tangential counterpart ``σ̂_t`` (about σ for isotropic noise, small for noise along the normals)
-and the clean mesh's edge length ``l̂``. :func:`blind_parameters` sets every principal
-parameter of a method as ``p = C · x^b · e^(cz)`` with ``x = σ̂ / l̂`` and ``z = σ̂_t / σ̂``, in
-the parameter's own unit (``l̂²`` for a diffusion time, the vertex count for ``k``, 1 for the
-rest), with ``(C, b, c)`` from :data:`BLIND_RULES`. The constants are fitted by
-``bench/calibrate_blind.py`` on calibration shapes only (never on the meshes the report or
-``bench/denoise.py`` evaluate), and
-``bench/denoise.py --blind`` measures the rule on held-out meshes against each method's oracle.
-:func:`meshlap.denoise.denoise` applies the rule to the parameters a caller leaves out.
+and the clean mesh's edge length ``l̂``. Two kinds of rule, per method (:data:`SURE_METHODS`):
+
+* Read off the mesh by Stein's unbiased risk estimate (:mod:`meshlap.sure`): the method is run
+  at every setting of a grid (:func:`sure_curve`) and the setting of least estimated risk of
+  the normal components, at the noise level ``κ σ̂``, is taken (:func:`blind_parameters`). The
+  risk sees the shape — a setting that thins a leg or rounds a crease costs it — which a rule of
+  ``σ̂`` alone cannot.
+* A formula: every principal parameter is ``p = C · x^b · e^(cz)`` with ``x = σ̂ / l̂`` and
+  ``z = σ̂_t / σ̂``, in the parameter's own unit (``l̂²`` for a diffusion time, the vertex count
+  for ``k``, 1 for the rest), with ``(C, b, c)`` from :data:`BLIND_RULES`.
+
+The constants (``κ`` of :data:`SURE_KAPPA`, the formulas') are fitted by
+``bench/calibrate_blind.py`` on calibration shapes only (never on the meshes the report or the
+benchmarks evaluate), and ``bench/blind_defaults.py`` measures the rule on held-out meshes
+against each method's oracle. :func:`meshlap.denoise.denoise` applies the rule to the
+parameters a caller leaves out.
 """
 
 from __future__ import annotations
@@ -19,38 +27,47 @@ import math
 
 import numpy as np
 
+from meshlap import sure
+from meshlap.errors import MeshError
 from meshlap.geometry import vertex_normals
 from meshlap.noise import estimate_noise_sigma
+from meshlap.normal_filters import (
+    face_neighbours,
+    filter_normals_bilateral,
+    filter_normals_guided,
+    filter_normals_sun,
+)
 from meshlap.operators import OPERATORS, uniform_laplacian
-from meshlap.topology import edges
-from meshlap.validation import check_choice, check_extent, validate
+from meshlap.smoothing import implicit
+from meshlap.topology import boundary_edges, edges
+from meshlap.validation import check_choice, check_extent, check_integer, validate
+from meshlap.vertex_update import fit_vertices
 
-__all__ = ["METHODS", "BLIND_RULES", "CALIBRATION", "FIXED", "noise_estimate", "noise_scale",
-           "features", "blind_parameters"]
+__all__ = ["METHODS", "BLIND_RULES", "SURE_METHODS", "SURE_KAPPA", "SURE_GRIDS", "SURE_PROBES",
+           "SURE_EPS", "SURE_CENTRAL", "CALIBRATION",
+           "FIXED", "noise_estimate", "noise_scale", "features", "implicit_step", "sure_curve",
+           "sure_pick", "blind_keys", "blind_parameters"]
 
 #: The methods :func:`meshlap.denoise.denoise` applies.
 METHODS = ("implicit", "explicit", "taubin", "heat", "spectral", "sun2007", "bilateral",
            "guided")
 
-#: ``{method: {parameter: (C, b, c)}}``: ``parameter = C · x^b · e^(c z)`` (in its unit, see
-#: :func:`blind_parameters`) with ``x = σ̂ / l̂`` and ``z = σ̂_t / σ̂`` (:func:`features`).
-#: Fitted by ``bench/calibrate_blind.py`` on the shapes and levels of :data:`CALIBRATION` only:
-#: on each noisy copy every method's oracle is searched (``meshlap.tuning``), and the
-#: coefficients minimise, over the copies, the mean squared logarithm of the larger of the two
-#: ratios blind/oracle (surface RMS, normal error; read off each copy's search grid). On those
-#: copies the rule's median larger ratio is 1.1-1.7 and its worst 1.9-3.0 (the spread of the
-#: oracles across shapes at equal x and z: a smooth coarse ellipsoid and a flat-sided
-#: octahedron want different strengths); ``bench/results/blind_calibration.json`` has the fits
-#: and ``bench/blind_defaults.py`` measures the rule on held-out meshes.
+#: ``{method: {parameter: (C, b, c)}}`` for the methods outside :data:`SURE_METHODS`:
+#: ``parameter = C · x^b · e^(c z)`` (in its unit, see :func:`blind_parameters`) with ``x = σ̂ /
+#: l̂`` and ``z = σ̂_t / σ̂`` (:func:`features`). Fitted by ``bench/calibrate_blind.py`` on the
+#: shapes and levels of :data:`CALIBRATION` only: on each noisy copy every method's oracle is
+#: searched (``meshlap.tuning``), and the coefficients minimise, over the copies, the mean
+#: squared logarithm of the larger of the two ratios blind/oracle (surface RMS, normal error;
+#: read off each copy's search grid). On those copies the rule's median larger ratio is
+#: 1.1-1.7 and its worst 1.9-3.0 (the spread of the oracles across shapes at equal x and z: a
+#: smooth coarse ellipsoid and a flat-sided octahedron want different strengths);
+#: ``bench/results/blind_calibration.json`` has the fits and ``bench/blind_defaults.py``
+#: measures the rule on held-out meshes.
 BLIND_RULES = {
-    "implicit": {"lam": (5.849, 1.08, 0.485)},
     "explicit": {"t": (3.342, 1.39, 0.1)},
     "taubin": {"k_pb": (0.005287, -0.245, 0.0646), "iterations": (147.4, 1.29, 0.124)},
     "heat": {"t": (3.023, 1.14, 0.0198)},
     "spectral": {"k": (0.0449, -0.571, 0.297)},
-    "sun2007": {"threshold": (1.758, 0.035, 0.765), "normal_iterations": (12.46, 0.89, 0.472)},
-    "bilateral": {"sigma_s": (1.02, 0.826, 0.186), "normal_iterations": (10.55, -0.747, -0.285)},
-    "guided": {"sigma_s": (0.5019, 0.087, -0.15), "normal_iterations": (9.272, 0.041, -0.0413)},
 }
 
 #: What the rule was fitted on: shapes (never the report's or the held-out benchmark's), noise
@@ -71,11 +88,51 @@ FIXED = {
 }
 
 #: Where each rule's value is clipped: ``(low, high)`` in the parameter's own unit.
-LIMITS = {
-    "lam": (1e-3, 1e3), "t": (1e-3, 1e3), "k_pb": (1e-3, 1.5), "iterations": (1, 1000),
-    "k": (1e-3, 1.0), "threshold": (-0.9, 0.999), "sigma_s": (0.02, 2.0),
-    "normal_iterations": (1, 500),
+LIMITS = {"t": (1e-3, 1e3), "k_pb": (1e-3, 1.5), "iterations": (1, 1000), "k": (1e-3, 1.0)}
+
+#: The methods whose blind parameters are read off the mesh by SURE (:func:`sure_curve`); the
+#: others take the formulas of :data:`BLIND_RULES`.
+SURE_METHODS = ("implicit", "sun2007", "bilateral", "guided")
+
+#: The filters' normal-iteration counts :func:`sure_curve` runs (one filter run each value of
+#: the outer parameter, stopped at each count).
+_COUNTS = (1, 2, 3, 5, 8, 13, 21, 34, 64)
+
+#: The settings :func:`sure_curve` runs, per method and parameter: "implicit": the step ``λ``
+#: over ``l̂²``, factors of 2 (the pick is refined between them, :func:`sure_pick`); the
+#: filters: the range width σ_s (bilateral, guided) or one minus the threshold (Sun et al.'s,
+#: "1-T"), then the normal iterations.
+SURE_GRIDS = {
+    "implicit": {"lam": tuple(2.0**k for k in range(-8, 7))},
+    "sun2007": {"1-T": tuple(float(v) for v in np.geomspace(0.03, 1.2, 6)),
+                "normal_iterations": _COUNTS},
+    "bilateral": {"sigma_s": tuple(float(v) for v in np.geomspace(0.08, 1.2, 6)),
+                  "normal_iterations": _COUNTS},
+    "guided": {"sigma_s": tuple(float(v) for v in np.geomspace(0.08, 1.2, 6)),
+               "normal_iterations": _COUNTS},
 }
+
+#: ``κ``: the noise level at which :func:`sure_pick` weighs the risk, over ``σ̂``. SURE's
+#: minimiser is the setting closest to the truth in the vertices' normal components, which is
+#: the surface distance's optimum; the mean normal error wants more smoothing, and a blind
+#: default must serve both: a ``κ`` above 1 charges the noise left more and moves the pick
+#: towards it. Fitted by ``bench/calibrate_blind.py`` on :data:`CALIBRATION` (the larger of
+#: the two ratios to the oracles, as for the formulas).
+SURE_KAPPA = {"implicit": 1.2, "sun2007": 1.25, "bilateral": 1.2, "guided": 1.45}
+
+#: Monte-Carlo SURE's probes (runs of the method on perturbed copies: one for a filter, whose
+#: runs are the dear part of the rule) and their step ``ε`` over ``σ̂``, per method. The
+#: filters' vertex update is not smooth in the vertices (its tangential relaxation switches a
+#: vertex's free directions where the spread of its faces' normals crosses a threshold), so
+#: their step is a fair share of the noise: a step of ``0.01 σ̂`` divides those switches' jumps
+#: by it and swamps the divergence.
+SURE_PROBES = {"implicit": 2, "sun2007": 1, "bilateral": 1, "guided": 1}
+SURE_EPS = {"implicit": 0.01, "sun2007": 0.3, "bilateral": 0.3, "guided": 0.3}
+
+#: The methods whose divergence is the central difference of runs at ``y ± ε b n`` (two runs a
+#: probe; :func:`meshlap.sure.mc_divergence`): at a step this large the one-sided difference
+#: of a filter has an error of order ``ε``, the central one of order ``ε²``.
+SURE_CENTRAL = ("sun2007", "bilateral", "guided")
 
 #: ln 2: the median of a χ² variable with two degrees of freedom is 2 ln 2.
 _LN2 = math.log(2.0)
@@ -128,26 +185,187 @@ def features(V, F):
     return x, z
 
 
+def implicit_step(V, F, lam, *, iterations=1, operator="cotan"):
+    """``iterations`` steps of implicit smoothing of time ``lam`` (the input's operator), as
+    :func:`meshlap.denoise.denoise` runs it: on a closed mesh the volume is kept (the enclosed
+    volume of a mesh with independent zero-mean noise on its vertices is an unbiased estimate
+    of the clean one's: it is linear in each vertex of a face), unless noise has folded the mesh
+    so far that it encloses none; on an open mesh nothing is rescaled (what
+    :func:`meshlap.smoothing.implicit` keeps there, the area, is not the clean one's: noise
+    adds area, about 40 % at σ = 0.5 l̄, and keeping it inflates the result)."""
+    closed = boundary_edges(F).size == 0
+    try:
+        return implicit(V, F, lam, iterations, update=False, operator=operator,
+                        preserve_volume=closed)
+    except MeshError as exc:  # noise of several edge lengths can fold a closed mesh
+        if "encloses no volume" not in str(exc):  # into one that encloses none
+            raise
+        return implicit(V, F, lam, iterations, update=False, operator=operator,
+                        preserve_volume=False)
+
+
+_FILTERS = {"sun2007": (filter_normals_sun, "threshold"),
+            "bilateral": (filter_normals_bilateral, "sigma_s"),
+            "guided": (filter_normals_guided, "sigma_s")}
+
+
+def _filter_line(method, V, F, value, counts, nb):
+    """Yield the method's results at each normal-iteration count of ``counts``: its filter at
+    ``value`` (σ_s, or 1 − T for Sun et al.'s) run once, going on from the last count, and the
+    vertex update of :data:`FIXED` at each count."""
+    fn, key = _FILTERS[method]
+    option = {key: 1.0 - value if method == "sun2007" else value}
+    fixed = FIXED[method]
+    N, done = None, 0
+    for c in counts:
+        N = fn(V, F, iterations=c - done, neighbours=nb, normals=N, **option)
+        done = c
+        yield fit_vertices(V, F, N, iterations=fixed["vertex_iterations"], neighbours=nb,
+                           tangential=fixed["tangential"])
+
+
+def _runs(method, V, F, operator, nb, lhat):
+    """Yield ``(point, result)`` at every setting of :data:`SURE_GRIDS`, the point as
+    :func:`meshlap.denoise.denoise` keywords (``λ`` a length², ``l̂`` its unit), in grid order
+    (the filters' iterations innermost), one result at a time."""
+    grid = SURE_GRIDS[method]
+    if method == "implicit":
+        for g in grid["lam"]:
+            lam = g * lhat * lhat
+            yield {"lam": lam}, implicit_step(V, F, lam, operator=operator)
+        return
+    (outer, values), (_, counts) = grid.items()
+    for v in values:
+        option = {"threshold": 1.0 - v} if method == "sun2007" else {outer: v}
+        for c, P in zip(counts, _filter_line(method, V, F, v, counts, nb), strict=True):
+            yield {**option, "normal_iterations": int(c)}, P
+
+
+def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0):
+    """SURE's two parts at every setting of :data:`SURE_GRIDS` for ``method``, on the noisy mesh.
+
+    With ``n_i`` the :func:`meshlap.sure.pilot_normals`, the method is run on the mesh and on
+    ``probes`` copies moved by ``ε b_k n`` (``ε =`` :data:`SURE_EPS` ``· σ̂``, ``b_k`` random
+    signs; for :data:`SURE_CENTRAL` also by ``−ε b_k n``): at each setting the residual
+    ``Σ_i ((y_i − f(y)_i) · n_i)²`` and the Monte-Carlo divergence
+    (:func:`meshlap.sure.mc_divergence`) through the whole method — the operator rebuilt on
+    each copy, the volume's rescaling included. ``sure.risk(residual, div, σ, n)``
+    is then the estimated risk at any noise level ``σ`` (:func:`sure_pick`).
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+        The noisy vertices.
+    F : (m, 3) int array
+    method : str
+        One of :data:`SURE_METHODS`.
+    operator : {"cotan", "intrinsic"}
+        The Laplacian of "implicit" (:func:`meshlap.operators.laplace_beltrami`).
+    probes : int, optional
+        Monte-Carlo probes (each one more run of the method per setting); default
+        :data:`SURE_PROBES`.
+    seed : int
+        Seed of the probes' signs.
+
+    Returns
+    -------
+    dict
+        ``points`` (list of :func:`meshlap.denoise.denoise` keyword dicts, in grid order),
+        ``grid`` (the settings in the rule's units, e.g. ``λ / l̂²``), ``residual`` and
+        ``div`` (arrays, one entry a point), ``sigma`` (``σ̂``), ``n`` (the vertices with a
+        normal), ``lhat``.
+    """
+    check_choice("method", method, SURE_METHODS)
+    check_choice("operator", operator, OPERATORS)
+    probes = check_integer("probes", SURE_PROBES[method] if probes is None else probes, low=1)
+    V, F = validate(V, F)
+    check_extent(V, F)
+    sigma, _, lhat = noise_estimate(V, F)
+    N = sure.pilot_normals(V, F)
+    used = int(np.count_nonzero(np.any(N != 0.0, axis=1)))
+    B = sure.rademacher(len(V), probes, seed=seed)
+    eps = SURE_EPS[method] * max(sigma, 1e-3 * lhat)  # a clean mesh (σ̂ = 0) still has a step
+    nb = None if method == "implicit" else face_neighbours(F, len(V))
+    central = method in SURE_CENTRAL
+    copies = [V] + [V + eps * B[:, [k]] * N for k in range(probes)]
+    if central:
+        copies += [V - eps * B[:, [k]] * N for k in range(probes)]
+    runs = [_runs(method, Y, F, operator, nb, lhat) for Y in copies]
+    points, residual, div = [], [], []
+    for (point, P), *moved in zip(*runs, strict=True):  # the copies step together
+        points.append(point)
+        residual.append(sure.normal_residual(V, P, N))
+        plus = [Q for _, Q in moved[:probes]]
+        div.append(sure.mc_divergence([Q for _, Q in moved[probes:]], plus, N, B, 2 * eps)
+                   if central else sure.mc_divergence(P, plus, N, B, eps))
+    return {"method": method, "points": points, "grid": SURE_GRIDS[method],
+            "residual": np.array(residual), "div": np.array(div), "sigma": sigma, "n": used,
+            "lhat": lhat}
+
+
+def sure_pick(curve, kappa):
+    """The setting of least ``sure.risk`` at the noise level ``κ σ̂`` on a :func:`sure_curve`.
+
+    On a one-parameter grid the pick is refined between the grid's values: the vertex of the
+    parabola through the least risk and its two neighbours, in the logarithm of the parameter
+    (kept within half a grid step); at an end of the grid, that end.
+
+    Returns
+    -------
+    dict
+        :func:`meshlap.denoise.denoise` keywords.
+    """
+    R = sure.risk(curve["residual"], curve["div"], kappa * curve["sigma"], curve["n"])
+    i = int(np.argmin(R))
+    point = dict(curve["points"][i])
+    if len(point) == 1 and 0 < i < len(R) - 1:
+        (name, value), = point.items()
+        a, b, c = R[i - 1], R[i], R[i + 1]
+        h = math.log(curve["points"][i + 1][name] / value)
+        curvature = a - 2.0 * b + c
+        if curvature > 0:
+            shift = min(max(0.5 * h * (a - c) / curvature, -0.5 * h), 0.5 * h)
+            point[name] = value * math.exp(shift)
+    return point
+
+
 def _clip(name, value):
     lo, hi = LIMITS[name]
     return float(min(max(value, lo), hi))
+
+
+def blind_keys(method):
+    """The keywords :func:`blind_parameters` sets for ``method`` (without computing them)."""
+    check_choice("method", method, METHODS)
+    if method == "implicit":
+        keys = ["lam", "iterations"]
+    elif method in SURE_METHODS:
+        keys = [k for k in SURE_GRIDS[method] if k != "1-T"] + (
+            ["threshold"] if method == "sun2007" else [])
+    else:
+        keys = list(BLIND_RULES[method])
+    return frozenset(keys) | frozenset(FIXED.get(method, {}))
 
 
 def blind_parameters(V, F, method, *, operator="cotan"):
     """Keyword arguments of :func:`meshlap.denoise.denoise` for ``method``, from the noisy mesh
     alone (no truth).
 
-    With ``x = σ̂ / l̂`` and ``z = σ̂_t / σ̂`` (:func:`features`) and ``(C, b, c)`` from
-    :data:`BLIND_RULES`, each parameter is ``C x^b e^(cz)`` times its unit, clipped to
+    For :data:`SURE_METHODS` the setting of least estimated risk at the noise level ``κ σ̂``
+    (:func:`sure_pick` of :func:`sure_curve`, ``κ`` from :data:`SURE_KAPPA`):
+
+    * "implicit": ``lam`` (one step of implicit smoothing, a length²), refined between the
+      grid's factors of 2, and ``iterations = 1``.
+    * "sun2007": ``threshold`` and ``normal_iterations``; "bilateral", "guided": ``sigma_s``
+      and ``normal_iterations``; for the three the vertex update of :data:`FIXED`.
+
+    For the others, with ``x = σ̂ / l̂`` and ``z = σ̂_t / σ̂`` (:func:`features`) and ``(C, b,
+    c)`` from :data:`BLIND_RULES`, each parameter is ``C x^b e^(cz)`` times its unit, clipped to
     :data:`LIMITS`:
 
-    * "implicit": ``lam`` (one step of implicit smoothing, a diffusion time) ``= C x^b l̂²``.
     * "explicit", "heat": the diffusion time ``t = C x^b l̂²``.
     * "taubin": the pass band ``k_pb = C x^b`` and ``iterations = C x^b`` (rounded).
     * "spectral": ``k = C x^b n`` eigenvectors (rounded, at least 3, at most ``n``).
-    * "sun2007": ``threshold = 1 − C x^b`` and ``normal_iterations``; "bilateral",
-      "guided": ``sigma_s = C x^b`` and ``normal_iterations``; for all three the vertex update
-      of :data:`FIXED`.
 
     Parameters
     ----------
@@ -157,9 +375,9 @@ def blind_parameters(V, F, method, *, operator="cotan"):
     method : str
         One of :data:`METHODS`.
     operator : {"cotan", "intrinsic"}
-        The Laplacian the method will use (:func:`meshlap.operators.laplace_beltrami`):
-        checked, and no rule depends on it (times are in ``l̂²``; the explicit step is the
-        operator's own, taken by :func:`meshlap.denoise.denoise`).
+        The Laplacian the method will use (:func:`meshlap.operators.laplace_beltrami`): the
+        SURE rule of "implicit" runs it; no formula depends on it (times are in ``l̂²``; the
+        explicit step is the operator's own, taken by :func:`meshlap.denoise.denoise`).
 
     Returns
     -------
@@ -169,22 +387,23 @@ def blind_parameters(V, F, method, *, operator="cotan"):
     check_choice("method", method, METHODS)
     check_choice("operator", operator, OPERATORS)
     V, F = validate(V, F)
+    if method in SURE_METHODS:
+        out = sure_pick(sure_curve(V, F, method, operator=operator), SURE_KAPPA[method])
+        if method == "implicit":
+            out["iterations"] = 1
+        return {**out, **FIXED.get(method, {})}
     x, z = features(V, F)
     lhat = noise_scale(V, F)[1]
     out = {}
     for name, (c, b, w) in BLIND_RULES[method].items():
         value = c * x**b * math.exp(w * z)
-        if name in ("lam", "t"):
+        if name == "t":
             value = _clip(name, value) * lhat * lhat
         elif name == "k":
             value = int(min(max(round(_clip(name, value) * len(V)), 3), len(V)))
-        elif name == "threshold":
-            value = _clip(name, 1.0 - value)
-        elif name in ("iterations", "normal_iterations"):
+        elif name == "iterations":
             value = int(round(_clip(name, value)))
         else:
             value = _clip(name, value)
         out[name] = value
-    if method == "implicit":
-        out["iterations"] = 1
-    return {**out, **FIXED.get(method, {})}
+    return out

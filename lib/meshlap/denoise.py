@@ -19,9 +19,20 @@ import math
 import numpy as np
 import scipy.sparse as sp
 
-from meshlap.blind import BLIND_RULES, METHODS, blind_parameters, noise_scale
+from meshlap.blind import (
+    BLIND_RULES,
+    FIXED,
+    METHODS,
+    SURE_KAPPA,
+    SURE_METHODS,
+    blind_keys,
+    blind_parameters,
+    implicit_step,
+    noise_scale,
+    sure_curve,
+    sure_pick,
+)
 from meshlap.diffusion import heat_kernel
-from meshlap.errors import MeshError
 from meshlap.normal_filters import (
     RINGS,
     FaceNeighbours,
@@ -32,7 +43,7 @@ from meshlap.normal_filters import (
 )
 from meshlap.operators import OPERATORS, laplace_beltrami, mass_matrix
 from meshlap.oracle import OracleResult, oracle_search
-from meshlap.smoothing import explicit, implicit, stable_step, taubin
+from meshlap.smoothing import explicit, stable_step, taubin
 from meshlap.spectral import eigenbasis, project
 from meshlap.validation import check_choice, check_extent, check_integer, check_number, validate
 from meshlap.vertex_update import bilateral_normal, fit_vertices, guided_normal, sun2007
@@ -54,8 +65,15 @@ __all__ = [
     "PARAMETERS",
     "TAUBIN_LAMBDA",
     "BLIND_RULES",
+    "SURE_METHODS",
+    "SURE_KAPPA",
     "noise_scale",
+    "sure_curve",
+    "sure_pick",
+    "implicit_step",
+    "blind_keys",
     "blind_parameters",
+    "blind_missing",
     "taubin_mu",
     "explicit_steps",
     "denoise",
@@ -143,6 +161,20 @@ def _spectral(V, F, k, basis, cache, operator="cotan"):
     return project(V, Phi, M)
 
 
+def blind_missing(V, F, method, given, *, operator="cotan"):
+    """The blind values of the keys of :func:`meshlap.blind.blind_parameters` that ``given``
+    (a dict of parameters) leaves out: none when it has them all, the rule's constants
+    (:data:`meshlap.blind.FIXED`) when only they are missing, else the rule's (computed only
+    then: its SURE picks run the method many times)."""
+    missing = blind_keys(method) - set(given)
+    if not missing:
+        return {}
+    if missing <= set(FIXED.get(method, {})):
+        return {k: v for k, v in FIXED[method].items() if k in missing}
+    return {k: v for k, v in blind_parameters(V, F, method, operator=operator).items()
+            if k in missing}
+
+
 def denoise(V, F, method, *, basis=None, cache=None, operator="cotan", **params):
     """Denoise with ``method``, the parameters not given taking their blind values.
 
@@ -155,8 +187,9 @@ def denoise(V, F, method, *, basis=None, cache=None, operator="cotan", **params)
         One of :data:`METHODS`, each on the noisy mesh's own operator:
 
         * "implicit": ``iterations`` steps of :func:`meshlap.smoothing.implicit` (cotangent
-          operator of the input, volume kept, unless noise has folded a closed mesh so far that
-          it encloses none) of time ``lam`` (a length²) each.
+          operator of the input) of time ``lam`` (a length²) each, by
+          :func:`meshlap.blind.implicit_step`: a closed mesh's volume kept (unless noise has
+          folded it so far that it encloses none), an open mesh not rescaled.
         * "explicit": :func:`meshlap.smoothing.explicit` (the input's operator) run for the
           diffusion time ``t`` (a length²) in the fewest steps of at most ``step`` (default half
           the mesh's :func:`~meshlap.smoothing.stable_step`), so ``t`` means the same on every
@@ -210,17 +243,10 @@ def denoise(V, F, method, *, basis=None, cache=None, operator="cotan", **params)
     if unknown:
         raise ValueError(f"{unknown[0]}: not a parameter of {method}; known: "
                          f"{', '.join(sorted(known))}")
-    blind = blind_parameters(V, F, method, operator=operator)
-    p = {**blind, **params} if set(blind) - set(params) else dict(params)
+    p = {**blind_missing(V, F, method, params, operator=operator), **params}
     if method == "implicit":
-        try:
-            return implicit(V, F, p["lam"], p.get("iterations", 1), update=False,
-                            operator=operator)
-        except MeshError as exc:  # noise of several edge lengths can fold a closed mesh
-            if "encloses no volume" not in str(exc):  # into one that encloses none
-                raise
-            return implicit(V, F, p["lam"], p.get("iterations", 1), update=False,
-                            operator=operator, preserve_volume=False)
+        return implicit_step(V, F, p["lam"], iterations=p.get("iterations", 1),
+                             operator=operator)
     if method == "explicit":
         step = p["step"] if "step" in p else 0.5 * stable_step(V, F, operator=operator)
         step = check_number("step", step, low=0.0, low_open=True, why="a length²")

@@ -21,8 +21,9 @@ clean normals ``m_i ≈ n_i``) the per-vertex normal variance is ``σ²``, and w
 black-box optimization of regularization parameters for general denoising algorithms*, IEEE
 Trans. Image Process. 17(9)): for Rademacher signs ``b_i = ±1`` and a small ``ε``,
 ``div ≈ Σ_i b_i n_i · (f(y + ε b n) − f(y))_i / ε`` (:func:`mc_divergence`), one probe being a
-second run of the denoiser; for a linear smoother ``f(y) = S y`` the same probes through its
-factorisation give Hutchinson's trace estimate (:func:`hutchinson_trace`). The normals should
+second run of the denoiser (or the central difference of two runs, at ``y ± ε b n``); for a
+linear smoother ``f(y) = S y`` the same probes through its factorisation give Hutchinson's
+trace estimate (:func:`hutchinson_trace`). The normals should
 not follow the noise vertex by vertex: :func:`pilot_normals` smooths the noisy ones over two
 rings first.
 """
@@ -82,8 +83,11 @@ def mc_divergence(P, perturbed, N, B, eps):
 
     Parameters
     ----------
-    P : (n, 3) float array
-        ``f(y)``.
+    P : (n, 3) float array, or a sequence of them
+        ``f(y)``; or, one a probe, ``f(y − ε b_k n)`` for the central difference (then
+        ``eps`` is the whole step between the two copies, ``2ε``), which cancels the
+        difference's even-order terms: for a denoiser that is not smooth at the scale of ``ε``
+        (thresholds, switches) its error is of order ``ε²`` instead of ``ε``.
     perturbed : sequence of (n, 3) float arrays
         ``f(y + ε B[:, k, None] N)`` for each probe ``k``.
     N : (n, 3) float array
@@ -91,7 +95,7 @@ def mc_divergence(P, perturbed, N, B, eps):
     B : (n, K) float array
         The probes' signs (:func:`rademacher`).
     eps : float
-        ``ε``, a length > 0.
+        The step between the runs compared, a length > 0.
 
     Returns
     -------
@@ -102,7 +106,11 @@ def mc_divergence(P, perturbed, N, B, eps):
     B = np.asarray(B, dtype=np.float64)
     if len(perturbed) != B.shape[1]:
         raise ValueError(f"perturbed: {len(perturbed)} runs for {B.shape[1]} probes")
-    D = np.stack([np.einsum("ij,ij->i", Q - P, N) for Q in perturbed], axis=1)
+    base = [P] * len(perturbed) if isinstance(P, np.ndarray) else list(P)
+    if len(base) != len(perturbed):
+        raise ValueError(f"P: {len(base)} runs for {len(perturbed)} probes")
+    D = np.stack([np.einsum("ij,ij->i", Q - R, N) for Q, R in zip(perturbed, base,
+                                                                   strict=True)], axis=1)
     return float(np.mean(np.sum(B * D, axis=0)) / eps)
 
 

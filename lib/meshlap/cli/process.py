@@ -339,7 +339,7 @@ def _set_error(exc, given):
 
 def _cmd_denoise(args):
     check_output(args.output, force=args.force, suffixes=MESH_SUFFIXES)
-    blind_parameters, denoise = _denoise_api()
+    _, denoise = _denoise_api()
     import numpy as np
 
     from meshlap import denoise as module
@@ -347,8 +347,7 @@ def _cmd_denoise(args):
 
     given = dict(args.set or [])
     V, F = load_sized(args.input)
-    blind = {k: v for k, v in blind_parameters(V, F, args.method, operator=args.operator).items()
-             if k not in given}
+    blind = module.blind_missing(V, F, args.method, given, operator=args.operator)
     params = {**blind, **given}
     steps = Progress(1, f"denoise ({args.method})")
     try:
