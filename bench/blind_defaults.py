@@ -72,12 +72,14 @@ def _one(args):
     for method in methods:
         start = time.process_time()
         r = tuning.tune(method, Vn, F, truth)
+        searched = time.process_time()
         blind = tuning.evaluate(method, Vn, F, truth, {"blind": "blind"})["blind"]
         out["methods"][method] = {
             "oracle": {t: r["errors"][t][t] for t in ("surface_rms", "normal")},
             "status": r["status"], "best": r["best"], "blind": blind["errors"],
-            "floor": floor(r),
-            "blind_params": blind["params"], "seconds": time.process_time() - start}
+            "floor": floor(r), "blind_params": blind["params"],
+            "seconds": time.process_time() - start,
+            "blind_seconds": time.process_time() - searched}
     print(f"{name} σ = {level} l̄ {direction}: " + ", ".join(
         f"{m} {v['blind']['surface_rms'] / v['oracle']['surface_rms']:.2f}/"
         f"{v['blind']['normal'] / v['oracle']['normal']:.2f}" for m, v in out["methods"].items()),
@@ -122,20 +124,23 @@ def summary(rows, methods=DENOISE_METHODS):
                   "within_feasible": sum(s <= RATIO and n <= RATIO and v["floor"] <= RATIO
                                          for s, n, (_, v) in zip(surf, norm, r, strict=True)),
                   "iso_normal_max": max((a for a, _ in iso), default=None),
-                  "iso_surface_max": max((b for _, b in iso), default=None)}
+                  "iso_surface_max": max((b for _, b in iso), default=None),
+                  "blind_seconds": sum(v.get("blind_seconds", 0.0) for _, v in r)}
     return out
 
 
 def print_summary(table):
     """The summary as a table: worst and median ratios, copies within 1.25×, the floor."""
     print(f"\n{'method':10s} {'surface med/max':>16s} {'normal med/max':>15s}  within  "
-          f"{'floor max':>9s} feasible  {'σ=0.5 iso normal':>16s} {'surface':>8s}")
+          f"{'floor max':>9s} feasible w/feas  {'σ=0.5 iso normal':>16s} {'surface':>8s} "
+          f"{'blind CPU s':>11s}")
     nan = float("nan")
     for m, t in table.items():
         print(f"{m:10s} {t['surface_median']:7.3f}/{t['surface_max']:<8.3f} "
               f"{t['normal_median']:7.3f}/{t['normal_max']:<7.3f} {t['within']:3d}/{t['cases']:<3d}"
-              f" {t['floor_max']:9.3f} {t['feasible']:4d}    "
-              f"{t['iso_normal_max'] or nan:16.3f} {t['iso_surface_max'] or nan:8.3f}")
+              f" {t['floor_max']:9.3f} {t['feasible']:4d}   {t['within_feasible']:4d}   "
+              f"{t['iso_normal_max'] or nan:16.3f} {t['iso_surface_max'] or nan:8.3f} "
+              f"{t.get('blind_seconds', nan):11.1f}")
 
 
 def main(argv=None):

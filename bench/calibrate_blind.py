@@ -34,12 +34,14 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "lib"))
 
-from meshlap import blind, groundtruth, shapes, tuning  # noqa: E402
+from meshlap import blind, denoise, groundtruth, shapes, tuning  # noqa: E402
 from meshlap._files import write_text  # noqa: E402
 
 LEVELS = [0.2, 0.35, 0.5, 0.7]
 DIRECTIONS = ["normal", "isotropic"]
 METHODS = list(blind.METHODS)
+#: The noise-level factors κ tried for the SURE rules (``blind.SURE_KAPPA``).
+KAPPAS = tuple(round(0.9 + 0.05 * i, 2) for i in range(15))
 
 
 def octahedron(*, n=16, jitter=0.3, seed=0):
@@ -93,9 +95,28 @@ def _target(result):
     return point, max(best["surface_rms"] / s0, best["normal"] / n0)
 
 
+def _sure_case(method, Vn, F, truth):
+    """The SURE rule on one copy: its curve (``blind.sure_curve``) and, for every κ of
+    ``KAPPAS``, the pick and its errors against the truth (each distinct pick run once)."""
+    start = time.process_time()
+    curve = blind.sure_curve(Vn, F, method)
+    runs, out = {}, {}
+    for kappa in KAPPAS:
+        point = blind.sure_pick(curve, kappa)
+        key = tuple(sorted(point.items()))
+        if key not in runs:
+            params = {**point, **({"iterations": 1} if method == "implicit" else {}),
+                      **blind.FIXED.get(method, {})}
+            e = truth.errors(denoise.denoise(Vn, F, method, **params))
+            runs[key] = {"surface_rms": e["surface_rms"], "normal": e["normal"]}
+        out[str(kappa)] = {"point": point, **runs[key]}
+    return {"kappa": out, "seconds": time.process_time() - start}
+
+
 def _case(args):
-    """Every method's search on one noisy copy: the rule's features and targets."""
-    name, level, direction = args
+    """Every method's search on one noisy copy: the rule's features and targets; for the SURE
+    methods the rule's results at every κ."""
+    name, level, direction, methods = args
     V, F = calibration_shapes()[name]
     truth = groundtruth.GroundTruth(V, F)
     Vn = tuning.noisy_copy(V, F, level, 0, direction, lbar=truth.lbar)
@@ -103,7 +124,7 @@ def _case(args):
     lhat = blind.noise_scale(Vn, F)[1]
     out = {"shape": name, "level": level, "direction": direction, "x": x, "z": z,
            "lhat_over_lbar": lhat / truth.lbar, "n": len(V), "methods": {}}
-    for method in METHODS:
+    for method in methods:
         start = time.process_time()
         r = tuning.tune(method, Vn, F, truth)
         point, ratio = _target(r)
@@ -112,7 +133,35 @@ def _case(args):
                                                                ("surface_rms", "normal")},
             "status": r["status"], "axes": r["axes"], "grid": r["grid"],
             "seconds": time.process_time() - start}
+        if method in blind.SURE_METHODS:
+            out["methods"][method]["sure"] = _sure_case(method, Vn, F, truth)
     print(name, level, direction, f"x = {x:.3f}, z = {z:.2f}", flush=True)
+    return out
+
+
+def _loss(ratios):
+    """What a rule's fit minimises over the copies: the mean squared logarithm of the larger
+    ratio to the two oracles, plus a quarter of the worst one's."""
+    r = np.log(np.asarray(ratios, dtype=np.float64))
+    return float(np.mean(r**2) + 0.25 * r.max() ** 2)
+
+
+def _sure_ratio(entry, kappa):
+    e, o = entry["sure"]["kappa"][str(kappa)], entry["oracle"]
+    return max(e["surface_rms"] / o["surface_rms"], e["normal"] / o["normal"])
+
+
+def fit_kappa(cases, methods):
+    """κ of each SURE method: the one of ``KAPPAS`` of least :func:`_loss` over the copies."""
+    out = {}
+    for method in methods:
+        losses = {k: _loss([_sure_ratio(c["methods"][method], k) for c in cases])
+                  for k in KAPPAS}
+        out[method] = min(losses, key=losses.get)
+        r = [_sure_ratio(c["methods"][method], out[method]) for c in cases]
+        print(f"{method:10s} SURE at κ = {out[method]}: larger ratio median {np.median(r):.3f}, "
+              f"max {max(r):.3f}, within 1.25× on {sum(x <= 1.25 for x in r)}/{len(r)} "
+              f"(κ = 1: {sum(_sure_ratio(c['methods'][method], 1.0) <= 1.25 for c in cases)})")
     return out
 
 
@@ -127,9 +176,9 @@ def _rule_value(method, name, point, case):
     return v
 
 
-def fit(cases):
+def fit(cases, methods):
     rules, report = {}, {}
-    for method in METHODS:
+    for method in methods:
         rules[method], report[method] = {}, {}
         for name in blind.BLIND_RULES[method]:
             ys = np.log([_rule_value(method, name, c["methods"][method]["target"], c)
@@ -199,7 +248,7 @@ def _ratio(method, coef, case):
                _interpolate(entry, point, "normal") / n0)
 
 
-def fit_ratios(cases, rules):
+def fit_ratios(cases, rules, methods):
     """Refine each method's rule by minimising, over the calibration copies, the mean squared
     logarithm of its larger ratio to the two oracles (read off each copy's search grid), from
     the least-squares fit ``rules``: what a blind default is for, rather than closeness in
@@ -207,14 +256,13 @@ def fit_ratios(cases, rules):
     from scipy.optimize import minimize
 
     out = {}
-    for method in METHODS:
+    for method in methods:
         names = list(blind.BLIND_RULES[method])
         start = np.concatenate([[math.log(rules[method][n][0]), rules[method][n][1],
                                  rules[method][n][2]] for n in names])
 
         def loss(coef, method=method):
-            r = np.log([_ratio(method, coef, c) for c in cases])
-            return float(np.mean(r**2) + 0.25 * r.max() ** 2)
+            return _loss([_ratio(method, coef, c) for c in cases])
 
         best = minimize(loss, start, method="Nelder-Mead",
                         options={"maxiter": 3000, "xatol": 1e-3, "fatol": 1e-6})
@@ -227,8 +275,9 @@ def fit_ratios(cases, rules):
     return out
 
 
-def check(cases, rules):
-    """The fitted rule's results against the oracle on the calibration copies themselves."""
+def check(cases, rules, kappas, methods):
+    """The fitted rules' results against the oracle on the calibration copies themselves (the
+    SURE rules' read off each copy's runs at the fitted κ)."""
     old = {k: dict(v) for k, v in blind.BLIND_RULES.items()}
     blind.BLIND_RULES.update(rules)
     try:
@@ -238,9 +287,13 @@ def check(cases, rules):
             V, F = shapes_[c["shape"]]
             truth = groundtruth.GroundTruth(V, F)
             Vn = tuning.noisy_copy(V, F, c["level"], 0, c["direction"], lbar=truth.lbar)
-            for method in METHODS:
-                e = tuning.evaluate(method, Vn, F, truth, {"blind": "blind"})["blind"]["errors"]
+            for method in methods:
                 o = c["methods"][method]["oracle"]
+                if method in kappas:
+                    e = c["methods"][method]["sure"]["kappa"][str(kappas[method])]
+                else:
+                    e = tuning.evaluate(method, Vn, F, truth,
+                                        {"blind": "blind"})["blind"]["errors"]
                 rows.append({"shape": c["shape"], "level": c["level"], "direction": c["direction"],
                              "method": method, "surface": e["surface_rms"] / o["surface_rms"],
                              "normal": e["normal"] / o["normal"]})
@@ -253,35 +306,48 @@ def check(cases, rules):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--methods", nargs="+", default=METHODS, choices=METHODS,
+                    help="fit these methods only (default all)")
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "blind_calibration.json"))
     ap.add_argument("--refit", metavar="FILE.json", help="fit again the cases of an earlier run")
     args = ap.parse_args(argv)
     if args.refit:
         cases = json.loads(Path(args.refit).read_text())["cases"]
+        methods = [m for m in args.methods if m in cases[0]["methods"]]
     else:
-        work = [(s, lv, d) for s in calibration_shapes() for lv in LEVELS for d in DIRECTIONS]
+        methods = list(args.methods)
+        work = [(s, lv, d, methods) for s in calibration_shapes() for lv in LEVELS
+                for d in DIRECTIONS]
         with concurrent.futures.ProcessPoolExecutor(args.workers) as pool:
             cases = list(pool.map(_case, work))
-    rules, report = fit(cases)
-    rules = fit_ratios(cases, rules)
-    rows = check(cases, rules)
-    print("BLIND_RULES = {")
-    for method, r in rules.items():
-        inner = ", ".join(f'"{k}": ({v[0]:.4g}, {v[1]:.3g}, {v[2]:.3g})' for k, v in r.items())
-        print(f'    "{method}": {{{inner}}},')
-    print("}")
-    for method in METHODS:
+    formula = [m for m in methods if m not in blind.SURE_METHODS]
+    rules, report = fit(cases, formula)
+    rules = fit_ratios(cases, rules, formula)
+    kappas = fit_kappa(cases, [m for m in methods if m in blind.SURE_METHODS])
+    rows = check(cases, rules, kappas, methods)
+    if rules:
+        print("BLIND_RULES = {")
+        for method, r in rules.items():
+            inner = ", ".join(f'"{k}": ({v[0]:.4g}, {v[1]:.3g}, {v[2]:.3g})'
+                              for k, v in r.items())
+            print(f'    "{method}": {{{inner}}},')
+        print("}")
+    if kappas:
+        print("SURE_KAPPA = {" + ", ".join(f'"{m}": {k}' for m, k in kappas.items()) + "}")
+    for method in methods:
         sel = [r for r in rows if r["method"] == method and 0.3 <= r["level"] <= 0.7]
-        spreads = ", ".join(f"{k} ×{v['spread']:.2f}" for k, v in report[method].items())
-        print(f"{method:10s} fit spread {spreads}; blind/oracle at σ 0.3-0.7 l̄: surface median "
+        spreads = ("SURE" if method in kappas else "fit spread " + ", ".join(
+            f"{k} ×{v['spread']:.2f}" for k, v in report[method].items()))
+        print(f"{method:10s} {spreads}; blind/oracle at σ 0.3-0.7 l̄: surface median "
               f"{np.median([r['surface'] for r in sel]):.3f} max "
               f"{max(r['surface'] for r in sel):.3f}, normal median "
               f"{np.median([r['normal'] for r in sel]):.3f} max "
               f"{max(r['normal'] for r in sel):.3f}")
     write_text(Path(args.out), json.dumps({"shapes": list(calibration_shapes()),
                                            "levels": LEVELS, "directions": DIRECTIONS,
-                                           "rules": rules, "fits": report, "cases": cases,
-                                           "check": rows}, indent=1))
+                                           "methods": methods, "rules": rules, "fits": report,
+                                           "kappas": kappas, "cases": cases, "check": rows},
+                                          indent=1))
 
 
 if __name__ == "__main__":
