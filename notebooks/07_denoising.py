@@ -58,6 +58,7 @@ from meshlap.report import experiments
 params = experiments.parameters(globals())
 
 # %%
+import inspect
 import math
 import time
 
@@ -119,10 +120,11 @@ def tune_cell(*, mesh, level, direction, method):
 
 
 hashes = {name: m.record["sha256"] for name, m in data.items()}
-# the oracle's cells use of the blind rule only its fixed vertex update: editing the rule's
-# constants (blind.py) recomputes the blind cells alone
+# the oracle's cells use of the blind rule only its fixed vertex update and its implicit step:
+# editing the rule (blind.py) recomputes the blind cells alone
 version = "|".join([sweep.code_version(tune_cell, exclude=["blind.py"]), repr(blind.FIXED),
-                    repr(sharp_angle), repr(seeds[0]), repr(shape_params)])
+                    inspect.getsource(blind.implicit_step), repr(sharp_angle), repr(seeds[0]),
+                    repr(shape_params)])
 t0 = time.perf_counter()
 settings = [{"mesh": n, "level": s, "direction": d, "method": k}
             for n in data for d in directions for s in levels for k in methods]
@@ -722,6 +724,9 @@ results.save(out_dir, {
                     "hi": a.hi if np.isfinite(a.hi) else None}
                    for a in tuning.SPACES[k]] for k in methods},
     "fixed": blind.FIXED, "rules": blind.BLIND_RULES, "plateau": tuning.PLATEAU,
+    "sure_methods": [k for k in methods if k in blind.SURE_METHODS],
+    "formula_methods": [k for k in methods if k not in blind.SURE_METHODS],
+    "sure_kappa": {k: blind.SURE_KAPPA[k] for k in methods if k in blind.SURE_METHODS},
     "calibration": blind.CALIBRATION, "taubin_lambda": denoise.TAUBIN_LAMBDA,
     "plateau_percent": 100 * tuning.PLATEAU,
     "meshes": {short[n]: {"vertices": len(m.V), "faces": len(m.F), "lbar": truth[n].lbar,

@@ -21,7 +21,7 @@
 )
 #let FX = D.fixed
 #let fixed-of = (
-  implicit: [one step, the input's cotangent operator, volume kept],
+  implicit: [one step, the input's cotangent operator, a closed mesh's volume kept],
   explicit: [steps of at most half the stable step, the input's operator],
   taubin: [$lambda = #D.taubin_lambda$, $mu$ from $1 slash lambda + 1 slash mu = k_"PB"$, the
     umbrella Laplacian],
@@ -347,17 +347,34 @@ keeps.
 == Blind parameters <sec-denoise-blind>
 
 A user has no truth to search against. `denoise.denoise(V, F, method)`, and `meshlap denoise`,
-take every parameter left out from the noisy mesh alone (`blind.blind_parameters`): the noise
-level $hat(sigma)$ from the normal component of the umbrella residual, its tangential counterpart
-$hat(sigma)_t$ (about $hat(sigma)$ for isotropic noise, the triangulation's own irregularity for
-noise along the normals) and the clean edge length $hat(l)$ from the noisy edges less the noise's
-share; then each parameter is $C x^b e^(c z)$ in its unit, $x = hat(sigma) slash hat(l)$, $z =
-hat(sigma)_t slash hat(sigma)$ (the filters' vertex update is fixed, @tab-denoise-parameters). The constants were fitted once (`bench/calibrate_blind.py`) on
-calibration shapes that appear nowhere else — #names(N.calibration.shapes) — at
-$sigma slash macron(l) in {#N.calibration.levels.map(str).join(", ")}$ in both directions, by
-minimising the larger of the two ratios of the blind result to the oracles; this is the range of
-noise the rule covers, and beyond it the rule extrapolates. @tab-denoise-blind gives those
-ratios on this section's meshes, on the held-out seeds, from $0.3$ to $0.7 macron(l)$.
+take every parameter left out from the noisy mesh alone (`blind.blind_parameters`). Two numbers
+are read off it first: the noise level $hat(sigma)$, from the normal component of the umbrella
+residual, and the clean edge length $hat(l)$, from the noisy edges less the noise's share.
+#if N.sure_methods.len() > 0 [For #names(N.sure_methods.map(k => L.at(k))) the mesh then
+decides: the method is run at every setting of a grid (`blind.SURE_GRIDS`: the step by factors
+of 2, refined between them by a parabola, for implicit smoothing; the range width or the
+threshold by the normal iterations for the filters), and the setting of least estimated risk is
+taken. The risk is Stein's unbiased estimate @stein1981 of the vertices' squared distance to the
+truth along the normals, $sum_i ((y_i - f(y)_i) dot n_i)^2 - n hat(sigma)^2 + 2 hat(sigma)^2
+"div"$ ($y$ the noisy vertices, $f(y)$ the result, $n_i$ the noisy normals averaged over two
+rings), its divergence from runs on copies moved along the normals by a small step of random
+signs (Monte-Carlo SURE @ramani2008; the filters' by the difference of two copies moved either
+way). The risk sees the shape: a setting that thins a thin part or rounds a crease raises it.
+Its least value is at the setting closest to the surface; the normal error wants more
+smoothing, and one default serves both, so the risk is weighed at the noise level $kappa
+hat(sigma)$, which charges the noise left more: #names(N.sure_methods.map(k => [$kappa =
+#D.sure_kappa.at(k)$ for #L.at(k)])).] #if N.formula_methods.len() > 0 [For
+#names(N.formula_methods.map(k => L.at(k))) each parameter is $C x^b e^(c z)$ in its unit, $x =
+hat(sigma) slash hat(l)$, $z = hat(sigma)_t slash hat(sigma)$, $hat(sigma)_t$ the tangential
+counterpart of $hat(sigma)$ (about $hat(sigma)$ for isotropic noise, the triangulation's own
+irregularity for noise along the normals).] The filters' vertex update is fixed
+(@tab-denoise-parameters). The constants#if N.sure_methods.len() > 0 [ ($kappa$ and the
+formulas')] were fitted once (`bench/calibrate_blind.py`) on calibration shapes that appear
+nowhere else — #names(N.calibration.shapes) — at $sigma slash macron(l) in
+{#N.calibration.levels.map(str).join(", ")}$ in both directions, by minimising the larger of
+the two ratios of the blind result to the oracles; this is the range of noise the rule covers,
+and beyond it the rule extrapolates. @tab-denoise-blind gives those ratios on this section's
+meshes, on the held-out seeds, from $0.3$ to $0.7 macron(l)$.
 
 #let TG = D.targets
 #let TN = N.targets
@@ -386,9 +403,12 @@ oracle in both metrics at every level from $0.3$ to $0.7 macron(l)$ —
 Part of a miss is not the rule's: one setting serves both metrics, and where the surface RMS
 wants a weak filter and the normal error a strong one (a smoother on a creased mesh: the faces
 flatten before the creases round) no setting is within 1.25 times of both; the _one setting_
-column gives how close the best one comes. The rest is the rule's: at equal $x$ and $z$ the best
-strength still depends on the shape (its curvature against its creases, its sampling), which
-the rule does not see. At $sigma = 0.5 macron(l)$
+column gives how close the best one comes. The rest is the rule's.#if N.formula_methods.len() > 0 [ The formulas see the
+noise, not the shape: at equal $x$ and $z$ the best strength still depends on the shape (its
+curvature against its creases, its sampling).]#if N.sure_methods.len() > 0 [ SURE sees the shape but estimates the
+distance to the surface alone: where the normal error's best setting lies farther from the
+distance's than one $kappa$ moves the pick, the default misses it, and its divergence, from
+one or two probes, has a random part.] At $sigma = 0.5 macron(l)$
 isotropic, the defaults lower the noisy normal error by at least a third and the surface RMS by
 at least a quarter
 #if N.iso_missed.len() == 0 [for every method.] else [for #if N.iso_met.len() > 0 [#names(N.iso_met), not for] else [no method:] #names(N.iso_missed).]
