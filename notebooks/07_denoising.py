@@ -64,7 +64,7 @@ import time
 
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.ticker import FuncFormatter, NullFormatter
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 from meshlap import blind, datasets, denoise, groundtruth, metrics, noise, smoothing, tuning
 from meshlap.report import claims as claims_module
 from meshlap.report import figures, results, sweep
@@ -119,6 +119,26 @@ def tune_cell(*, mesh, level, direction, method):
     return out
 
 
+# Rough CPU times of a cell (centiseconds, measured once on the 2-core machine): of a joint
+# search, and of a held-out seed (the method at two points; the spectral cut-off's eigenbasis
+# dominates there). The sweep starts the largest cells first, so that its two workers finish
+# together; it orders the work only, never a result.
+search_cost = {"guided": 146, "bilateral": 67, "taubin": 60, "sun2007": 48, "spectral": 21,
+               "implicit": 17, "explicit": 17, "heat": 8}
+seed_cost = {"guided": 16, "spectral": 15}
+# and of the blind rule on a held-out seed (its SURE picks run the method on a grid)
+blind_cost = {"guided": 200, "bilateral": 75, "sun2007": 75, "implicit": 30, "spectral": 15}
+
+
+def cost(setting):
+    k = setting["method"]
+    return (seed_cost.get(k, 5) if "seed" in setting else search_cost[k]) * (1 + setting["level"])
+
+
+def cost_blind(setting):
+    return blind_cost.get(setting["method"], 5) * (1 + setting["level"])
+
+
 hashes = {name: m.record["sha256"] for name, m in data.items()}
 # the oracle's cells use of the blind rule only its fixed vertex update and its implicit step:
 # editing the rule (blind.py) recomputes the blind cells alone
@@ -129,7 +149,7 @@ t0 = time.perf_counter()
 settings = [{"mesh": n, "level": s, "direction": d, "method": k}
             for n in data for d in directions for s in levels for k in methods]
 tuned = sweep.run(tune_cell, settings, cache=sweep_dir, meshes=hashes, version=version,
-                  workers=workers, desc="oracle search, seed 0")
+                  workers=workers, desc="oracle search, seed 0", cost=cost)
 oracle = {(c["mesh"], c["level"], c["direction"], c["method"]): r
           for c, r in zip(settings, tuned, strict=True)}
 
@@ -142,7 +162,8 @@ oracle = {(c["mesh"], c["level"], c["direction"], c["method"]): r
 def held_out_cell(*, mesh, level, direction, method, seed, points):
     Vn = copy_of(mesh, level, direction, seed)
     out = tuning.evaluate(method, Vn, data[mesh].F, truth[mesh], points)
-    out["noisy"] = truth[mesh].errors(Vn)
+    if method == methods[0]:  # the noisy copy's own errors, once per copy
+        out["noisy"] = truth[mesh].errors(Vn)
     return out
 
 
@@ -156,11 +177,11 @@ settings2 = [{**c, "seed": s, "points": oracle[(c["mesh"], c["level"], c["direct
              for c in settings for s in held_out]
 evaluated = sweep.run(held_out_cell, settings2, cache=sweep_dir, meshes=hashes,
                       version=version + sweep.code_version(held_out_cell, exclude=["blind.py"]),
-                      workers=workers, desc="held-out seeds")
+                      workers=workers, desc="held-out seeds", cost=cost)
 settings3 = [{**c, "seed": s} for c in settings for s in held_out]
 blinded = sweep.run(blind_cell, settings3, cache=sweep_dir, meshes=hashes,
                     version=version + sweep.code_version(blind_cell), workers=workers,
-                    desc="blind rule, held-out seeds")
+                    desc="blind rule, held-out seeds", cost=cost_blind)
 cells = {(c["mesh"], c["level"], c["direction"], c["method"], c["seed"]): {**r, "blind": b}
          for c, r, b in zip(settings2, evaluated, blinded, strict=True)}
 sweep_seconds = time.perf_counter() - t0
@@ -229,17 +250,26 @@ for n in data:
                           "blind_normal": over_seeds(n, s, d, k, "blind", "normal"),
                           "status": o["status"], "best": o["best"],
                           "evaluations": o["evaluations"]}
+                # the volume over the clean mesh's, at either oracle
+                row[k]["volume_surface"] = over_seeds(n, s, d, k, "surface_rms", "volume")
+                row[k]["volume_normal"] = over_seeds(n, s, d, k, "normal", "volume")
                 if sharp[n].any():
                     row[k]["sharp"] = over_seeds(n, s, d, k, "normal", "normal_sharp")
                     row[k]["sharp_oracle_surface"] = over_seeds(n, s, d, k, "surface_rms",
                                                                 "normal_sharp")
-            for key in ("surface", "normal"):
+            keys = ("surface", "normal", "sharp") if sharp[n].any() else ("surface", "normal")
+            for key in keys:
                 row[f"best_{key}"], row[f"clear_{key}"] = best_of(row, key)
             row["pm"] = {k: {key: concise(row[k][key]) for key in ("surface", "normal",
-                                                                    "hausdorff")}
+                                                                    "hausdorff", "volume_surface")
+                             + keys[2:]}
                          for k in methods}
+            if sharp[n].any():
+                row["noisy"]["normal_sharp"] = over_seeds(n, s, d, methods[0], "noisy",
+                                                          "normal_sharp")
             row["pm"]["noisy"] = {key: concise(row["noisy"][src]) for key, src in (
-                ("surface", "surface_rms"), ("normal", "normal"), ("hausdorff", "hausdorff"))}
+                ("surface", "surface_rms"), ("normal", "normal"), ("hausdorff", "hausdorff"))
+                + ((("sharp", "normal_sharp"),) if sharp[n].any() else ())}
             table.append(row)
 statuses = [o["status"][t] for o in oracle.values() for t in ("surface_rms", "normal")]
 search = {"optima": len(statuses), "interior": statuses.count("interior"),
@@ -285,8 +315,12 @@ for k in methods:
                                                    oracle.items() if kk == k
                                                    for p in o["grid"]})
         hi = "n" if k == "spectral" else fmt(a.hi)
+        # the factor between neighbouring points of the first grid (log-spaced), and the one a
+        # widening step moves past its end: the resolution of the optimum
+        step = fmt(a.grid[1] / a.grid[0]) if len(a.grid) > 1 else None
         rows.append({"axis": a.name, "name": units[a.name], "first": fmt_range(grid),
-                     "bounds": f"{fmt(a.lo)}–{hi}", "chosen": fmt_range(chosen)})
+                     "bounds": f"{fmt(a.lo)}–{hi}", "chosen": fmt_range(chosen),
+                     "step": step, "widen": fmt(a.ratio)})
     parameter_table.append({"key": k, "method": labels[k], "searched": rows,
                             "fixed": fixed_words[k]})
 parameter_table
@@ -298,7 +332,7 @@ parameter_table
 colors = dict(zip(methods, ["#1f77b4", "#7f7f7f", "#17becf", "#e377c2", "#9467bd",
                             "#d62728", "#2ca02c", "#ff7f0e"], strict=True))
 panels = [(key, d) for key in ("surface", "normal") for d in directions]
-ylabels = {"surface": "surface RMS / l̄", "normal": "mean normal error (°)"}
+ylabels = {"surface": "surface RMS / $\\bar{l}$", "normal": "mean normal error (°)"}
 fig = Figure(figsize=(6.5, 1.45 * len(data) + 0.8))
 axes = fig.subplots(len(data), len(panels), squeeze=False)
 for r, n in enumerate(data):
@@ -312,10 +346,12 @@ for r, n in enumerate(data):
         for k in methods:
             ys = [row[k][key] for row in rows]
             ax.plot(xs, [y["mean"] for y in ys], color=colors[k], lw=1.0, marker="o", ms=2,
-                    label=labels[k])
+                    label=labels[k] + (" (under heat kernel)" if k == "explicit" else ""))
             ax.fill_between(xs, [y["lo"] for y in ys], [y["hi"] for y in ys],
                             color=colors[k], alpha=0.25, lw=0)
         ax.set_yscale("log")
+        # labels at 1, 2 and 5 of every decade, so that a panel spanning one decade reads
+        ax.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
         ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
         ax.yaxis.set_minor_formatter(NullFormatter())
         ticks = [x for x in xs if x != 0.2] if len(xs) > 4 else xs  # 0.1 and 0.2 would touch
@@ -330,7 +366,7 @@ for r, n in enumerate(data):
         elif c == 2:
             ax.set_ylabel(ylabels[key], fontsize=7.5)
         if r == len(data) - 1:
-            ax.set_xlabel("σ / l̄", fontsize=7.5)
+            ax.set_xlabel("σ / $\\bar{l}$", fontsize=7.5)
 handles, names_ = axes[0, 0].get_legend_handles_labels()
 fig.legend(handles, names_, loc="lower center", ncol=5, fontsize=7.5, frameon=False,
            handlelength=1.4, columnspacing=0.8)
@@ -344,7 +380,7 @@ figures.show_in_notebook(f"{out_dir}/metrics_vs_sigma.png")
 
 # %%
 views = {"box": (35, 25), "capped-cylinder": (30, 25), "torus": (20, 40)}
-grid_rows = {}
+grid_rows, grid_meshes = {}, {}
 for n in data:
     d = "normal" if sharp[n].any() else "isotropic"
     if grid_level not in levels:
@@ -352,21 +388,42 @@ for n in data:
     Vn = copy_of(n, grid_level, d, held_out[0])
     e0 = truth[n].errors(Vn)
     items = [dict(V=Vn, F=data[n].F, view=views.get(short[n], "iso"))]
-    titles = [f"noisy, σ = {results.format_number(grid_level)} l̄ ({d})\n"
-              f"RMS {results.format_number(e0['surface_rms'])} l̄, "
+    titles = [f"noisy, σ = {results.format_number(grid_level)} $\\bar{{l}}$ ({d})\n"
+              f"RMS {results.format_number(e0['surface_rms'])} $\\bar{{l}}$, "
               f"{results.format_number(e0['normal'])}°"]
     grid_rows[short[n]] = {"direction": d, "noisy": e0}
+    grid_meshes[n] = {"noisy": Vn}
     for k in methods:
         p = tuning.parameters(k, oracle[(n, grid_level, d, k)]["best"]["normal"], truth[n].lbar)
         P = tuning.run(k, Vn, data[n].F, p)
         e = truth[n].errors(P)
         grid_rows[short[n]][k] = e
+        grid_meshes[n][k] = P
         items.append(dict(V=P, F=data[n].F, view=views.get(short[n], "iso")))
-        titles.append(f"{labels[k]}\nRMS {results.format_number(e['surface_rms'])} l̄, "
+        titles.append(f"{labels[k]}\nRMS {results.format_number(e['surface_rms'])} $\\bar{{l}}$, "
                       f"{results.format_number(e['normal'])}°")
     figures.panel(items, ncols=3, titles=titles, size=(360, 300), fontsize=11,
                   path=f"{out_dir}/grid_{short[n]}.png")
     figures.show_in_notebook(f"{out_dir}/grid_{short[n]}.png")
+
+# %% [markdown]
+# ### The grid's first mesh, to turn by hand
+# Each face's normal error against the clean mesh (degrees) and each vertex's distance to the
+# clean surface (in l̄), for the noisy copy and each method at its normal oracle; the drop-down
+# switches the field.
+
+# %%
+from IPython.display import display  # noqa: E402
+from meshlap.report.view import view  # noqa: E402
+
+for n in list(grid_meshes)[:1]:
+    clean = data[n]
+    for what, P in grid_meshes[n].items():
+        fields = {"normal error (°)": metrics.normal_angle_error(P, clean.V, clean.F),
+                  "distance to the clean surface / l̄":
+                      metrics.point_surface_distance(P, clean.V, clean.F)[0] / truth[n].lbar}
+        display(view(P, clean.F, fields, views=[views.get(short[n], "iso")],
+                     title=f"{short[n]}: {'noisy' if what == 'noisy' else labels[what]}"))
 
 # %% [markdown]
 # ## The original's experiment on the bunny
@@ -388,13 +445,16 @@ if original_mesh is not None:
         if what == "tune":
             return {k: tuning.tune(k, Vn, om.F, otruth) for k in ("implicit", "heat")}
         out = {"noisy": otruth.errors(Vn)}
+        # one run of the most steps; the fewer are its first steps
+        steps = {}
+        smoothing.implicit(Vn, om.F, original_lam, max(original_iterations),
+                           preserve_volume=False, mass="barycentric",
+                           callback=lambda i, P: steps.update({i: P.copy()}))
         for i in original_iterations:
-            P = smoothing.implicit(Vn, om.F, original_lam, i, preserve_volume=False,
-                                   mass="barycentric")
-            out[f"original_{i}"] = otruth.errors(P)
+            out[f"original_{i}"] = otruth.errors(steps[i])
         for k in ("implicit", "heat"):
-            out[k] = {t: otruth.errors(tuning.run(k, Vn, om.F, tuning.parameters(
-                k, points[k][t], otruth.lbar))) for t in ("surface_rms", "normal")}
+            out[k] = {t: r["errors"] for t, r in tuning.evaluate(k, Vn, om.F, otruth,
+                                                                 points[k]).items()}
         if alpha == original_alpha:
             basis = tuning.spectral_basis(Vn, om.F, max(original_ks))
             out["spectral"] = {str(k): otruth.errors(tuning.run(
@@ -405,13 +465,14 @@ if original_mesh is not None:
     oversion = version + sweep.code_version(original_cell, exclude=["blind.py"])
     otuned = sweep.run(original_cell, [{"alpha": a, "seed": seeds[0], "what": "tune"}
                                        for a in original_alphas], cache=sweep_dir,
-                       meshes=ohash, version=oversion, workers=workers, desc="bunny, seed 0")
+                       meshes=ohash, version=oversion, workers=workers, desc="bunny, seed 0",
+                       cost=lambda c: c["alpha"])  # the stronger the noise, the longer
     opoints = {a: {k: r[k]["best"] for k in r} for a, r in zip(original_alphas, otuned,
                                                                 strict=True)}
     oset = [{"alpha": a, "seed": s, "what": "held-out", "points": opoints[a]}
             for a in original_alphas for s in held_out]
     oheld = sweep.run(original_cell, oset, cache=sweep_dir, meshes=ohash, version=oversion,
-                      workers=workers, desc="bunny, held-out seeds")
+                      workers=workers, desc="bunny, held-out seeds", cost=lambda c: c["alpha"])
     ocells = {(c["alpha"], c["seed"]): r for c, r in zip(oset, oheld, strict=True)}
     original = {"lbar_over_diagonal": otruth.lbar / odiag, "rows": []}
     for a, tuned_a in zip(original_alphas, otuned, strict=True):
@@ -493,6 +554,20 @@ def ratio_rows(lo, hi):
 
 
 gaps = ratio_rows(0.3, 0.7)
+# the same over every level the rule was fitted at, and at the one below them (extrapolated)
+gaps_fitted = ratio_rows(min(blind.CALIBRATION["levels"]), max(blind.CALIBRATION["levels"]))
+gaps_below = ratio_rows(min(levels), min(levels)) if min(levels) < min(
+    blind.CALIBRATION["levels"]) else {}
+# the methods whose worst row over the fitted levels sits at the lowest of them
+fitted = [s_ for s_ in levels if min(blind.CALIBRATION["levels"]) <= s_
+          <= max(blind.CALIBRATION["levels"])]
+blind_worst_lowest = []
+for k in methods:
+    worst = max((max(r[k]["blind_surface"]["mean"] / r[k]["surface"]["mean"],
+                     r[k]["blind_normal"]["mean"] / r[k]["normal"]["mean"]), r["level"])
+                for r in table if r["level"] in fitted)
+    if len(fitted) > 1 and min(fitted) < 0.3 and worst[1] == min(fitted):  # below the target's
+        blind_worst_lowest.append(labels[k])
 blind_within = [labels[k] for k, g in gaps.items()
                 if g["surface_median"] <= 1.25 and g["normal_median"] <= 1.25]
 
@@ -530,10 +605,10 @@ targets_missed = [labels[k] for k in methods if not targets[k]["met"]]
 iso_met = [labels[k] for k in methods if targets[k]["iso_met"]]
 iso_missed = [labels[k] for k in methods if not targets[k]["iso_met"]]
 # the CPU time of one run of each method at its surface oracle (the best of three), at the
-# render grids' σ on the first held-out seed, on each mesh
+# render grids' σ on the first held-out seed, on the first mesh (the one the report quotes)
 timing = {}
 if grid_level in levels:
-    for n in data:
+    for n in list(data)[:1]:
         d = "normal" if sharp[n].any() else "isotropic"
         Vn = copy_of(n, grid_level, d, held_out[0])
         timing[short[n]] = {k: tuning.timed(k, Vn, data[n].F, tuning.parameters(
@@ -658,6 +733,105 @@ headline["hausdorff"] = [{"mesh": r["mesh"], "direction": r["direction"],
                           "noisy": r["noisy"]["hausdorff"]["mean"],
                           **{k: r[k]["hausdorff"]["mean"] for k in methods}}
                          for r in table if r["level"] == grid_level]
+
+# the normal error over the crease faces (at the normal oracle): which method keeps the creases
+def where(r, **extra):
+    return {"mesh": r["mesh"], "direction": r["direction"], "level": r["level"], **extra}
+
+
+for mesh in creased:
+    rows = [r for r in table if r["mesh"] == mesh]
+    h = headline["meshes"][mesh]
+    h["sharp_best"] = [where(r, method=labels[r["best_sharp"]], clear=r["clear_sharp"],
+                             filter=r["best_sharp"] in filters) for r in rows]
+    h["sharp_filter_clear"] = [x for x in h["sharp_best"] if x["filter"] and x["clear"]]
+    h["sharp_smoother_best"] = [x for x in h["sharp_best"] if not x["filter"]]
+    h["sharp_filter_rows"] = sum(x["filter"] for x in h["sharp_best"])
+    # the whole-mesh normal error: where the lowest mean is a filter's, and where it is clear
+    h["normal_filter_rows"] = sum(r["best_normal"] in filters for r in rows)
+    h["normal_filter_clear"] = sum(r["best_normal"] in filters and r["clear_normal"]
+                                   for r in rows)
+    h["normal_not_clear"] = [where(r, method=labels[r["best_normal"]]) for r in rows
+                             if not r["clear_normal"]]
+    # guided: its crease-face error against its whole-mesh error, at sigma >= 0.5
+    strong = [r for r in rows if r["level"] >= 0.5]
+    gs = [r["guided"]["sharp"]["mean"] for r in strong]
+    gr = [r["guided"]["sharp"]["mean"] / r["guided"]["normal"]["mean"] for r in strong]
+    h["guided_sharp"] = {"min": min(gs), "max": max(gs), "over_normal_min": min(gr),
+                         "over_normal_max": max(gr)} if strong else None
+    # the guided filter's oracles at the hard bound of its normal iterations
+    hi_it = next(a.hi for a in tuning.SPACES["guided"] if a.name == "normal_iterations")
+    h["guided_at_iteration_bound"] = sum(
+        r["guided"]["best"][t]["normal_iterations"] >= hi_it for r in rows
+        for t in ("surface_rms", "normal"))
+    h["bilateral_at_iteration_bound"] = sum(
+        r["bilateral"]["best"][t]["normal_iterations"] >= hi_it for r in rows
+        for t in ("surface_rms", "normal"))
+    h["oracles"] = 2 * len(rows)
+# guided against bilateral at sigma >= 0.5: where the ranges separate
+for g, r in zip(gb, [r for r in table if r["mesh"] in creased and r["level"] >= 0.5],
+                strict=True):
+    g["clear"] = r["guided"]["normal"]["hi"] < r["bilateral"]["normal"]["lo"]
+headline["guided_bilateral_clear"] = sum(g["clear"] for g in gb)
+headline["guided_bilateral_overlap"] = [g for g in gb if not g["clear"]]
+# how well seed 0's parameters transfer: the held-out spread over the mean, at sigma >= 0.5 on
+# the creased meshes, per method (normal error at the normal oracle)
+cv = {k: [r[k]["normal"]["sd"] / r[k]["normal"]["mean"] for r in table
+          if r["mesh"] in creased and r["level"] >= 0.5] for k in methods}
+headline["transfer_cv"] = {k: {"min": min(v), "max": max(v)} for k, v in cv.items() if v}
+# Taubin on the smooth meshes: where its range clears every other's, per metric
+for mesh in smooth_meshes:
+    rows = [r for r in table if r["mesh"] == mesh]
+    h = headline["meshes"][mesh]
+    for key in ("surface", "normal"):
+        h[f"taubin_best_{key}"] = sum(r[f"best_{key}"] == "taubin" for r in rows)
+        h[f"taubin_clear_{key}"] = sum(r[f"best_{key}"] == "taubin" and r[f"clear_{key}"]
+                                       for r in rows)
+        h[f"taubin_overlap_{key}"] = [where(r) for r in rows
+                                      if not (r[f"best_{key}"] == "taubin"
+                                              and r[f"clear_{key}"])]
+    h["overlap_levels_surface"] = sorted({x["level"] for x in h["taubin_overlap_surface"]})
+    h["clear_levels_surface"] = sorted({r["level"] for r in rows} - set(
+        h["overlap_levels_surface"]))
+# the volume over the clean mesh's, at the surface oracle: each method's range over the rows
+headline["volume"] = {
+    mesh: {k: {"min": min(r[k]["volume_surface"]["mean"] for r in table if r["mesh"] == mesh),
+               "max": max(r[k]["volume_surface"]["mean"] for r in table if r["mesh"] == mesh),
+               "normal_min": min(r[k]["volume_normal"]["mean"] for r in table
+                                 if r["mesh"] == mesh),
+               "normal_max": max(r[k]["volume_normal"]["mean"] for r in table
+                                 if r["mesh"] == mesh)}
+           for k in methods} for mesh in dict.fromkeys(r["mesh"] for r in table)}
+# the optima at a hard bound: optima against bound hits (an optimum may sit at two bounds), and
+# the optima at a bound value that the search classed as a plateau
+hits = sum(b["count"] for b in headline["bounds"])
+headline["bound_hits"] = hits
+headline["bound_double"] = hits - search["bound"]
+at_value = {}
+for (n, _s, _d, k), o in oracle.items():
+    for t in ("surface_rms", "normal"):
+        if o["status"][t] == "bound" or k == "spectral":
+            continue
+        for a in tuning.SPACES[k]:
+            if o["best"][t][a.name] in (a.lo, a.hi):
+                key = f"{labels[k]}: {units[a.name]} = {fmt(o['best'][t][a.name])}"
+                at_value[key] = at_value.get(key, 0) + 1
+headline["bound_value_not_bound"] = [{"where": k, "count": v} for k, v in
+                                     sorted(at_value.items(), key=lambda kv: -kv[1])]
+# the Hausdorff distance over the surface RMS at the level of the Hausdorff table
+hg = [r[k]["hausdorff"]["mean"] / r[k]["surface"]["mean"] for r in table
+      if r["level"] == grid_level for k in methods]
+headline["hausdorff_over_surface_grid"] = {"min": min(hg), "max": max(hg)} if hg else None
+headline["no_gain_directions"] = sorted({g["direction"] for g in headline["no_gain"]})
+# the cut-off against the heat kernel, by the ranges
+headline["cutoff_beats_heat_clear"] = sum(
+    r["spectral"]["surface"]["hi"] < r["heat"]["surface"]["lo"] for r in table)
+# explicit against heat, relative to either
+headline["explicit_heat_diff_percent_of_explicit"] = 100 * max(
+    abs(r["heat"][key]["mean"] / r["explicit"][key]["mean"] - 1) for r in table
+    for key in ("surface", "normal"))
+headline["explicit_better_normals"] = sum(
+    r["explicit"]["normal"]["mean"] < r["implicit"]["normal"]["mean"] for r in table)
 headline
 
 # %%
@@ -709,11 +883,44 @@ if original is not None:
         claims.check(sr[str(max(original_ks))] < noisy_o < sr[str(min(original_ks))],
                      "the original's reconstruction at its largest k beats the noise and at its "
                      "smallest loses the shape", **sr, noisy=noisy_o)
+# the restated claims of the text: each number or word it prints, computed and checked here
+claims.check(headline["explicit_better_normals"] > headline["rows"] / 2,
+             "explicit smoothing at its oracle has a lower mean normal error than one implicit "
+             "step at its oracle on most rows (against the original's 'usually performs worse')",
+             rows=headline["explicit_better_normals"])
+for mesh in creased:
+    h = headline["meshes"][mesh]
+    if h["guided_sharp"] is not None:
+        claims.check(h["guided_sharp"]["over_normal_min"] > 1,
+                     "at sigma >= 0.5 guided filtering's normal error over the crease faces is "
+                     "larger than over all faces: the creases carry its largest errors",
+                     mesh=mesh, **h["guided_sharp"])
+for mesh in smooth_meshes:
+    for r in (r for r in table if r["mesh"] == mesh):
+        claims.check(all(r["taubin"]["volume_surface"]["mean"] > r[k]["volume_surface"]["mean"]
+                         for k in ("explicit", "heat")),
+                     "on the smooth mesh Taubin's filter at its surface oracle shrinks less than "
+                     "explicit smoothing and the heat kernel at theirs", mesh=mesh,
+                     direction=r["direction"], level=r["level"])
+if headline["no_gain"]:
+    claims.check(headline["no_gain_directions"] == ["normal"],
+                 "the rows where a method's oracle does not lower the noisy surface RMS are "
+                 "all under noise along the normals", no_gain=headline["no_gain"])
+if original is not None:
+    for r in original["rows"]:
+        # a normal oracle that stopped on a plateau of random normals is a failed search
+        r["implicit_normal_random"] = (r["implicit_normal_status"] == "plateau"
+                                       and r["implicit_normal"]["normal"]["mean"]
+                                       > 0.95 * r["noisy"]["normal"]["mean"])
+    original["random_normal_rows"] = [r["alpha"] for r in original["rows"]
+                                      if r["implicit_normal_random"]]
 wall = time.perf_counter() - t_start
 
 # %%
 results.save(out_dir, {
-    "table": table, "search": search, "gaps": gaps,
+    "table": table, "search": search, "gaps": gaps, "gaps_fitted": gaps_fitted,
+    "gaps_below": gaps_below, "blind_worst_lowest": blind_worst_lowest,
+    "blind_fitted_levels": fitted,
     "parameter_table": parameter_table, "headline": headline, "blind_within": blind_within,
     "targets": targets, "targets_met": targets_met, "targets_missed": targets_missed,
     "iso_met": iso_met, "iso_missed": iso_missed,
@@ -737,6 +944,14 @@ stages = [tuned, evaluated, blinded] + ([otuned, oheld] if original is not None 
 # machine-dependent: beside results.json, which stays byte-identical from run to run
 timings = {"wall": wall, "sweep": sweep_seconds, "methods": timing,
            "cells": sum(st.seconds for st in stages),
-           "computed": sum(st.computed for st in stages)}
+           "computed": sum(st.computed for st in stages),
+           "cached": sum(st.cached for st in stages), "repeat": 3}
+# what the text gives of them: each method's order of magnitude (the power of ten nearest its
+# median over the meshes) and the spread over the meshes
+if timing:
+    timings["orders"] = {k: int(round(math.log10(float(np.median(
+        [timing[m][k] for m in timing]))))) for k in methods}
+    timings["spread"] = {k: {"min": min(timing[m][k] for m in timing),
+                             "max": max(timing[m][k] for m in timing)} for k in methods}
 results.write_json(f"{out_dir}/timings.json", {"timings": timings,
                                                "display": results.display(timings)})

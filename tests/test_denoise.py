@@ -124,6 +124,24 @@ def test_a_neighbourhood_can_be_reused(sphere):
     nb = denoise.face_neighbours(F, len(V))
     for name, f in FILTERS.items():
         assert np.array_equal(f(Vn, F, neighbours=nb), f(Vn, F)), name
+    # what it keeps from one call to the next (patches, the umbrella operator, the pair-sum
+    # matrices) changes nothing: a second call on other positions and options is a fresh one's
+    W = noise.add_gaussian_noise(V, F, 0.006, seed=5)
+    for name, f in FILTERS.items():
+        kept = f(W, F, neighbours=nb, tangential=0.5, normal_iterations=3)
+        assert np.array_equal(kept, f(W, F, tangential=0.5, normal_iterations=3)), name
+
+
+def test_the_pair_sum_is_the_symmetric_weight_matrix_times_x(sphere):
+    import scipy.sparse as sp
+
+    V, F = sphere
+    nb = denoise.face_neighbours(F, len(V))
+    rng = np.random.default_rng(0)
+    for _ in range(3):  # the kept matrices take each call's weights
+        w, X = rng.random(nb.first.size), rng.random((len(F), 3))
+        W = sp.csr_matrix((w, (nb.first, nb.second)), shape=(len(F), len(F)))
+        np.testing.assert_allclose(nb.symmetric_sum(w, X), (W + W.T) @ X, rtol=1e-13)
 
 
 # --------------------------------------------------------------------------------------------
@@ -269,18 +287,43 @@ def test_blind_strength_grows_with_the_noise():
 def test_sure_pick_is_the_vertex_of_the_parabola_in_log_lambda():
     lam0 = 2.0**0.3
     grid = [2.0**k for k in range(-3, 4)]
-    curve = {"points": [{"lam": g} for g in grid], "sigma": 0.0, "n": 10,
+    curve = {"points": [{"lam": g} for g in grid], "sigma": 0.0, "n": 10, "lines": 1,
+             "line": [0] * len(grid),
              "residual": np.array([(np.log(g) - np.log(lam0)) ** 2 + 5.0 for g in grid]),
              "div": np.zeros(len(grid))}
     assert blind.sure_pick(curve, 1.0)["lam"] == pytest.approx(lam0, rel=1e-12)
-    # at an end of the grid, that end; a two-parameter pick is a grid point
+    # at an end of the grid, that end
     curve["residual"] = np.arange(len(grid), dtype=float)
     assert blind.sure_pick(curve, 1.0) == {"lam": grid[0]}
     # κ weighs the divergence: a larger κ moves the pick to the smoother setting
-    curve = {"points": [{"lam": 1.0}, {"lam": 2.0}], "sigma": 1.0, "n": 10,
-             "residual": np.array([1.0, 3.0]), "div": np.array([5.0, 4.0])}
+    curve = {"points": [{"lam": 1.0}, {"lam": 2.0}], "sigma": 1.0, "n": 10, "lines": 1,
+             "line": [0, 0], "residual": np.array([1.0, 3.0]), "div": np.array([5.0, 4.0])}
     assert blind.sure_pick(curve, 1.0) == {"lam": 1.0}
     assert blind.sure_pick(curve, 1.5) == {"lam": 2.0}
+
+
+def test_the_filters_pick_runs_only_the_lines_it_needs_and_picks_the_same(small_noisy_sphere):
+    _, F, Vn = small_noisy_sphere
+    kappa = blind.SURE_KAPPA["bilateral"]
+    full = blind.sure_curve(Vn, F, "bilateral")
+    lazy = blind.sure_curve(Vn, F, "bilateral", kappa=kappa)
+    assert set(full["line"]) == set(range(full["lines"]))
+    assert set(lazy["line"]) < set(full["line"])
+    assert blind.sure_pick(lazy, kappa) == blind.sure_pick(full, kappa)
+    # the lazy curve's lines are the full one's numbers (the same runs, the same probes)
+    rows = np.isin(full["line"], lazy["line"])
+    np.testing.assert_array_equal(full["residual"][rows], lazy["residual"])
+    np.testing.assert_array_equal(full["div"][rows], lazy["div"])
+    with pytest.raises(ValueError, match="^curve: no line"):
+        blind.sure_pick({**lazy, "residual": -lazy["residual"]}, kappa)
+
+
+@pytest.mark.parametrize("start", range(6))
+def test_the_walk_finds_the_least_of_a_valley(start):
+    risk = [abs(i - start) + 1.0 for i in range(6)]
+    seen = blind._walk(6, lambda i: risk[i])
+    assert min(seen, key=seen.get) == start
+    assert all(j in seen for j in (start - 1, start + 1) if 0 <= j < 6)
 
 
 @pytest.mark.parametrize("direction", noise.DIRECTIONS)
@@ -315,6 +358,13 @@ def test_implicit_step_keeps_a_closed_volume_and_does_not_rescale_an_open_mesh()
     assert np.array_equal(P, smoothing.implicit(Vn, F, 1e-2, 1, update=False,
                                                 preserve_volume=False))
     assert np.array_equal(denoise.denoise(Vn, F, "implicit", lam=1e-2), P)
+
+
+@pytest.mark.parametrize("method", denoise.METHODS)
+def test_denoise_knows_which_parameters_the_blind_rule_sets(method, small_noisy_sphere):
+    # denoise() skips the blind rule when every parameter it sets is given: it must know them
+    _, F, Vn = small_noisy_sphere
+    assert denoise._blind_keys(method) == set(denoise.blind_parameters(Vn, F, method))
 
 
 def test_given_parameters_override_the_blind_ones(small_noisy_sphere):

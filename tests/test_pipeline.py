@@ -187,7 +187,8 @@ def test_pdf_numbers_equal_the_results(build):
                d3["open_surface"]["H_true_cut_min"], d3["open_surface"]["H_true_cut_max"]]
     wanted += [row["boundary_rank_median_filled"] for row in d3["boundary"]]
     timings = json.loads((fig / "03_cotan" / "timings.json").read_text())["display"]
-    wanted += [timings[k]["ratio"] for k in ("uniform", "gaussian", "cotan")] + [timings["faces"]]
+    wanted += [timings[k][q] for k in ("uniform", "gaussian", "cotan")
+               for q in ("ratio_low", "ratio_high")] + [timings["faces"]]
     wanted += [timings[k]["ratio_median"] for k in ("uniform", "gaussian", "cotan")]
     d4 = json.loads((fig / "04_spectral" / "results.json").read_text())["display"]
     wanted += [d4["checks"]["residual"], d4["checks"]["orthogonality"],
@@ -198,7 +199,7 @@ def test_pdf_numbers_equal_the_results(build):
     wanted += [d4["inertia_summary"]["safety_min"], d4["ringing"]["last_weight"],
                d4["nodal_domains"][str(d4["modes"][-1])]]
     t4 = json.loads((fig / "04_spectral" / "timings.json").read_text())["display"]
-    wanted += [t4["eigenbasis_s"], t4["eigenbasis_cpu_s"], t4["eigenbasis_small_cpu_s"]]
+    wanted += [t4["eigenbasis_cpu_s"], t4["eigenbasis_small_cpu_s"], d4["checks"]["floor_max"]]
     d5 = json.loads((fig / "05_explicit" / "results.json").read_text())["display"]
     wanted += [d5["equilateral"]["stable_over_h2"], d5["drift"][0]["uniform"]["tangential_share"],
                d5["bracket"][1]["held"]["measured_growth"],

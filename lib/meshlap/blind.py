@@ -224,33 +224,53 @@ def _filter_line(method, V, F, value, counts, nb):
                            tangential=fixed["tangential"])
 
 
-def _runs(method, V, F, operator, nb, lhat):
-    """Yield ``(point, result)`` at every setting of :data:`SURE_GRIDS`, the point as
-    :func:`meshlap.denoise.denoise` keywords (``λ`` a length², ``l̂`` its unit), in grid order
-    (the filters' iterations innermost), one result at a time."""
-    grid = SURE_GRIDS[method]
-    if method == "implicit":
-        for g in grid["lam"]:
-            lam = g * lhat * lhat
-            yield {"lam": lam}, implicit_step(V, F, lam, operator=operator)
-        return
-    (outer, values), (_, counts) = grid.items()
-    for v in values:
-        option = {"threshold": 1.0 - v} if method == "sun2007" else {outer: v}
-        for c, P in zip(counts, _filter_line(method, V, F, v, counts, nb), strict=True):
-            yield {**option, "normal_iterations": int(c)}, P
+def _implicit_runs(V, F, operator, lhat):
+    """Yield ``(point, result)`` of implicit smoothing at every ``λ`` of :data:`SURE_GRIDS`."""
+    for g in SURE_GRIDS["implicit"]["lam"]:
+        lam = g * lhat * lhat
+        yield {"lam": lam}, implicit_step(V, F, lam, operator=operator)
 
 
-def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0):
-    """SURE's two parts at every setting of :data:`SURE_GRIDS` for ``method``, on the noisy mesh.
+def _filter_runs(method, V, F, nb, value):
+    """Yield ``(point, result)`` of a filter at the outer value ``value`` (σ_s, or 1 − T) and
+    every normal-iteration count of :data:`SURE_GRIDS`."""
+    (outer, _), (_, counts) = SURE_GRIDS[method].items()
+    option = {"threshold": 1.0 - value} if method == "sun2007" else {outer: value}
+    for c, P in zip(counts, _filter_line(method, V, F, value, counts, nb), strict=True):
+        yield {**option, "normal_iterations": int(c)}, P
+
+
+def _walk(count, line_risk):
+    """The outer values a pick visits: from the middle of ``count`` values, each step looks at
+    both neighbours of the best line so far and moves there until the best has both looked at
+    (or sits at an end); ``line_risk(i)`` is line ``i``'s least risk. Returns ``{i: risk}``."""
+    seen = {}
+    i = count // 2
+    while True:
+        for j in (i - 1, i, i + 1):
+            if 0 <= j < count and j not in seen:
+                seen[j] = line_risk(j)
+        best = min(seen, key=lambda j: (seen[j], j))
+        if best == i:
+            return seen
+        i = best
+
+
+def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0, kappa=None):
+    """SURE's two parts at the settings of :data:`SURE_GRIDS` for ``method``, on the noisy mesh.
 
     With ``n_i`` the :func:`meshlap.sure.pilot_normals`, the method is run on the mesh and on
     ``probes`` copies moved by ``ε b_k n`` (``ε =`` :data:`SURE_EPS` ``· σ̂``, ``b_k`` random
     signs; for :data:`SURE_CENTRAL` also by ``−ε b_k n``): at each setting the residual
     ``Σ_i ((y_i − f(y)_i) · n_i)²`` and the Monte-Carlo divergence
     (:func:`meshlap.sure.mc_divergence`) through the whole method — the operator rebuilt on
-    each copy, the volume's rescaling included. ``sure.risk(residual, div, σ, n)``
-    is then the estimated risk at any noise level ``σ`` (:func:`sure_pick`).
+    each copy, the volume's rescaling included. ``sure.risk(residual, div, σ, n)`` is then the
+    estimated risk at any noise level ``σ`` (:func:`sure_pick`).
+
+    The filters' settings are lines, one a value of the outer parameter (every normal-iteration
+    count of one run). With ``kappa`` given, only the lines that :func:`sure_pick` at that
+    ``κ`` looks at are run: from the middle value, downhill to the best line's both neighbours
+    (about two thirds of them); without, all of them.
 
     Parameters
     ----------
@@ -262,18 +282,20 @@ def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0):
     operator : {"cotan", "intrinsic"}
         The Laplacian of "implicit" (:func:`meshlap.operators.laplace_beltrami`).
     probes : int, optional
-        Monte-Carlo probes (each one more run of the method per setting); default
+        Monte-Carlo probes (each one or two more runs of the method per setting); default
         :data:`SURE_PROBES`.
     seed : int
         Seed of the probes' signs.
+    kappa : float, optional
+        The pick's ``κ``, to run the filters' lines it needs only.
 
     Returns
     -------
     dict
-        ``points`` (list of :func:`meshlap.denoise.denoise` keyword dicts, in grid order),
-        ``grid`` (the settings in the rule's units, e.g. ``λ / l̂²``), ``residual`` and
-        ``div`` (arrays, one entry a point), ``sigma`` (``σ̂``), ``n`` (the vertices with a
-        normal), ``lhat``.
+        ``points`` (list of :func:`meshlap.denoise.denoise` keyword dicts), ``line`` (each
+        point's index of the outer value, 0 for implicit smoothing), ``lines`` (how many outer
+        values the grid has), ``residual`` and ``div`` (arrays, one entry a point), ``sigma``
+        (``σ̂``), ``n`` (the vertices with a normal), ``lhat``.
     """
     check_choice("method", method, SURE_METHODS)
     check_choice("operator", operator, OPERATORS)
@@ -285,37 +307,79 @@ def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0):
     used = int(np.count_nonzero(np.any(N != 0.0, axis=1)))
     B = sure.rademacher(len(V), probes, seed=seed)
     eps = SURE_EPS[method] * max(sigma, 1e-3 * lhat)  # a clean mesh (σ̂ = 0) still has a step
-    nb = None if method == "implicit" else face_neighbours(F, len(V))
     central = method in SURE_CENTRAL
     copies = [V] + [V + eps * B[:, [k]] * N for k in range(probes)]
     if central:
         copies += [V - eps * B[:, [k]] * N for k in range(probes)]
-    runs = [_runs(method, Y, F, operator, nb, lhat) for Y in copies]
-    points, residual, div = [], [], []
-    for (point, P), *moved in zip(*runs, strict=True):  # the copies step together
-        points.append(point)
-        residual.append(sure.normal_residual(V, P, N))
-        plus = [Q for _, Q in moved[:probes]]
-        div.append(sure.mc_divergence([Q for _, Q in moved[probes:]], plus, N, B, 2 * eps)
+
+    def measure(runs):
+        out = []
+        for (point, P), *moved in zip(*runs, strict=True):  # the copies step together
+            plus = [Q for _, Q in moved[:probes]]
+            div = (sure.mc_divergence([Q for _, Q in moved[probes:]], plus, N, B, 2 * eps)
                    if central else sure.mc_divergence(P, plus, N, B, eps))
-    return {"method": method, "points": points, "grid": SURE_GRIDS[method],
-            "residual": np.array(residual), "div": np.array(div), "sigma": sigma, "n": used,
+            out.append((point, sure.normal_residual(V, P, N), div))
+        return out
+
+    if method == "implicit":
+        lines = {0: measure([_implicit_runs(Y, F, operator, lhat) for Y in copies])}
+        count = 1
+    else:
+        nb = face_neighbours(F, len(V))
+        values = next(iter(SURE_GRIDS[method].values()))
+        count = len(values)
+        lines = {}
+
+        def line(i):
+            if i not in lines:
+                lines[i] = measure([_filter_runs(method, Y, F, nb, values[i]) for Y in copies])
+            return lines[i]
+
+        if kappa is None:
+            for i in range(count):
+                line(i)
+        else:
+            _walk(count, lambda i: float(np.min(sure.risk(
+                [r for _, r, _ in line(i)], [d for _, _, d in line(i)], kappa * sigma, used))))
+    rows = [(i, row) for i in sorted(lines) for row in lines[i]]
+    return {"method": method, "points": [p for _, (p, _, _) in rows],
+            "line": [i for i, _ in rows], "lines": count,
+            "residual": np.array([r for _, (_, r, _) in rows]),
+            "div": np.array([d for _, (_, _, d) in rows]), "sigma": sigma, "n": used,
             "lhat": lhat}
 
 
 def sure_pick(curve, kappa):
     """The setting of least ``sure.risk`` at the noise level ``κ σ̂`` on a :func:`sure_curve`.
 
-    On a one-parameter grid the pick is refined between the grid's values: the vertex of the
-    parabola through the least risk and its two neighbours, in the logarithm of the parameter
-    (kept within half a grid step); at an end of the grid, that end.
+    The filters' pick is the least risk of the lines the walk of :func:`sure_curve` visits at
+    this ``κ`` (the same pick whether the curve ran every line or only those). On implicit
+    smoothing's one-parameter grid the pick is refined between the grid's values: the vertex of
+    the parabola through the least risk and its two neighbours, in the logarithm of ``λ`` (kept
+    within half a grid step); at an end of the grid, that end.
 
     Returns
     -------
     dict
         :func:`meshlap.denoise.denoise` keywords.
+
+    Raises
+    ------
+    ValueError
+        The curve lacks a line the walk needs (it ran for another ``κ``).
     """
     R = sure.risk(curve["residual"], curve["div"], kappa * curve["sigma"], curve["n"])
+    line = np.asarray(curve["line"])
+    if curve["lines"] > 1:
+        have = set(line.tolist())
+
+        def line_risk(i):
+            if i not in have:
+                raise ValueError(f"curve: no line {i}; it ran for another kappa")
+            return float(R[line == i].min())
+
+        seen = _walk(curve["lines"], line_risk)
+        R = np.where(np.isin(line, list(seen)), R, np.inf)
     i = int(np.argmin(R))
     point = dict(curve["points"][i])
     if len(point) == 1 and 0 < i < len(R) - 1:
@@ -388,7 +452,8 @@ def blind_parameters(V, F, method, *, operator="cotan"):
     check_choice("operator", operator, OPERATORS)
     V, F = validate(V, F)
     if method in SURE_METHODS:
-        out = sure_pick(sure_curve(V, F, method, operator=operator), SURE_KAPPA[method])
+        kappa = SURE_KAPPA[method]
+        out = sure_pick(sure_curve(V, F, method, operator=operator, kappa=kappa), kappa)
         if method == "implicit":
             out["iterations"] = 1
         return {**out, **FIXED.get(method, {})}
