@@ -270,6 +270,7 @@ def test_blind_denoising_of_a_noisy_sphere_improves_rms_and_normals(method, smal
 
 @pytest.mark.parametrize("method", denoise.METHODS)
 def test_blind_keys_are_the_keys_the_rule_sets(method, small_noisy_sphere):
+    # denoise() skips the blind rule when every parameter it sets is given: it must know them
     _, F, Vn = small_noisy_sphere
     assert blind.blind_keys(method) == set(denoise.blind_parameters(Vn, F, method))
 
@@ -358,13 +359,6 @@ def test_implicit_step_keeps_a_closed_volume_and_does_not_rescale_an_open_mesh()
     assert np.array_equal(P, smoothing.implicit(Vn, F, 1e-2, 1, update=False,
                                                 preserve_volume=False))
     assert np.array_equal(denoise.denoise(Vn, F, "implicit", lam=1e-2), P)
-
-
-@pytest.mark.parametrize("method", denoise.METHODS)
-def test_denoise_knows_which_parameters_the_blind_rule_sets(method, small_noisy_sphere):
-    # denoise() skips the blind rule when every parameter it sets is given: it must know them
-    _, F, Vn = small_noisy_sphere
-    assert denoise._blind_keys(method) == set(denoise.blind_parameters(Vn, F, method))
 
 
 def test_given_parameters_override_the_blind_ones(small_noisy_sphere):
