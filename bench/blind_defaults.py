@@ -5,6 +5,7 @@ the rule was never fitted on (a script, not a test).
                                              [--methods M ...] [--workers 2]
                                              [--out bench/results/blind.json]
     .venv/bin/python bench/blind_defaults.py --report bench/results/blind.json
+    .venv/bin/python bench/blind_defaults.py --reuse bench/results/blind_old.json ...
 
 For every mesh, noise level ``σ = s·l̄`` (``l̄`` the clean mesh's mean edge length) along the
 normals and isotropic (seed 0), and every method the command line offers
@@ -24,7 +25,15 @@ camel and cow (``../shared/meshes``, used neither for fitting nor by the report'
 the public test models of the manifest with ``kind = "scan"`` in the download cache: fandisk and
 rocker-arm (CAD with creases) and the Stanford bunny and Nefertiti scans. A mesh that cannot be
 had (no course meshes, no cache) is skipped with one line. Prints a table and the worst ratios,
-writes the JSON file (atomically).
+writes the JSON file (atomically; it grows as the copies finish).
+
+``--reuse FILE.json`` takes each copy's oracle search (its ``ORACLE_KEYS``) from an earlier run
+that has it — the same mesh, level, direction and method, the noise being seeded — and reruns
+only the blind rule there (every row says ``reused_oracle``): to finish an interrupted run, or
+to measure a changed blind rule without searching again. The oracle does not depend on the
+blind rule's picks, but it does on the methods' code (``denoise``, ``tuning``, and of
+``blind`` the filters' fixed vertex update and ``implicit_step``): reuse only a run of the
+same code there.
 """
 
 from __future__ import annotations
@@ -62,24 +71,32 @@ def floor(result):
     return min(max(p["surface_rms"] / s0, p["normal"] / n0) for p in result["grid"])
 
 
+#: What a row keeps of an earlier run's oracle search under ``--reuse`` (the rest is redone).
+ORACLE_KEYS = ("oracle", "status", "best", "floor", "search_seconds")
+
+
 def _one(args):
-    name, level, direction, methods = args
+    name, level, direction, methods, earlier = args
     V, F = datasets.load(name, download=False)
     truth = groundtruth.GroundTruth(V, F)
     Vn = tuning.noisy_copy(V, F, level, 0, direction, lbar=truth.lbar)
     out = {"mesh": name, "vertices": len(V), "level": level, "direction": direction,
            "noisy": truth.errors(Vn), "methods": {}}
     for method in methods:
+        old = (earlier or {}).get(method)
+        if old is not None:  # the oracle of an earlier run on the same copy (--reuse)
+            searched = {k: old[k] for k in ORACLE_KEYS}
+        else:
+            start = time.process_time()
+            r = tuning.tune(method, Vn, F, truth)
+            searched = {"oracle": {t: r["errors"][t][t] for t in ("surface_rms", "normal")},
+                        "status": r["status"], "best": r["best"], "floor": floor(r),
+                        "search_seconds": time.process_time() - start}
         start = time.process_time()
-        r = tuning.tune(method, Vn, F, truth)
-        searched = time.process_time()
         blind = tuning.evaluate(method, Vn, F, truth, {"blind": "blind"})["blind"]
         out["methods"][method] = {
-            "oracle": {t: r["errors"][t][t] for t in ("surface_rms", "normal")},
-            "status": r["status"], "best": r["best"], "blind": blind["errors"],
-            "floor": floor(r), "blind_params": blind["params"],
-            "seconds": time.process_time() - start,
-            "blind_seconds": time.process_time() - searched}
+            **searched, "blind": blind["errors"], "blind_params": blind["params"],
+            "blind_seconds": time.process_time() - start, "reused_oracle": old is not None}
     print(f"{name} σ = {level} l̄ {direction}: " + ", ".join(
         f"{m} {v['blind']['surface_rms'] / v['oracle']['surface_rms']:.2f}/"
         f"{v['blind']['normal'] / v['oracle']['normal']:.2f}" for m, v in out["methods"].items()),
@@ -152,6 +169,9 @@ def main(argv=None):
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "blind.json"))
     ap.add_argument("--report", metavar="FILE.json", help="print the table of an earlier run")
+    ap.add_argument("--reuse", metavar="FILE.json",
+                    help="take each copy's oracle search from an earlier run where it has one "
+                         "(same mesh, level, direction, method; the blind rule is always rerun)")
     args = ap.parse_args(argv)
     if args.report:
         saved = json.loads(Path(args.report).read_text())
@@ -159,12 +179,21 @@ def main(argv=None):
                                               if m in saved["summary"]]))
         return
     names = _available(args.meshes)
-    work = [(n, s, d, args.methods) for n in names for s in args.levels for d in DIRECTIONS]
+    earlier = {}
+    if args.reuse:
+        for row in json.loads(Path(args.reuse).read_text())["rows"]:
+            earlier[(row["mesh"], row["level"], row["direction"])] = {
+                m: {**v, "search_seconds": v.get(
+                    "search_seconds", v.get("seconds", 0.0) - v.get("blind_seconds", 0.0))}
+                for m, v in row["methods"].items()}
+    work = [(n, s, d, args.methods, earlier.get((n, s, d))) for n in names for s in args.levels
+            for d in DIRECTIONS]
     rows = []
 
     def save():
         write_text(Path(args.out), json.dumps({"meshes": names, "levels": args.levels,
                                                "directions": DIRECTIONS, "ratio": RATIO,
+                                               "reused_oracles_from": args.reuse,
                                                "summary": summary(rows, args.methods),
                                                "rows": rows},
                                               indent=1))
