@@ -311,22 +311,12 @@ def test_the_filters_pick_runs_only_the_lines_it_needs_and_picks_the_same(small_
     assert set(full["line"]) == set(range(full["lines"]))
     assert set(lazy["line"]) < set(full["line"])
     assert blind.sure_pick(lazy, kappa) == blind.sure_pick(full, kappa)
-    # the lazy curve's settings are the full one's numbers (the same runs, the same probes)
-    where = {(i, tuple(sorted(p.items()))): j
-             for j, (i, p) in enumerate(zip(full["line"], full["points"], strict=True))}
-    rows = [where[(i, tuple(sorted(p.items())))]
-            for i, p in zip(lazy["line"], lazy["points"], strict=True)]
+    # the lazy curve's lines are the full one's numbers (the same runs, the same probes)
+    rows = np.isin(full["line"], lazy["line"])
     np.testing.assert_array_equal(full["residual"][rows], lazy["residual"])
     np.testing.assert_array_equal(full["div"][rows], lazy["div"])
     with pytest.raises(ValueError, match="^curve: no line"):
         blind.sure_pick({**lazy, "residual": -lazy["residual"]}, kappa)
-
-
-def test_a_line_stops_once_its_risk_has_risen_at_patience_counts_in_a_row():
-    k = blind.SURE_PATIENCE
-    assert blind._kept([3.0, 2.0, 1.0]) == 3  # still falling: every count
-    assert blind._kept([3.0, 1.0] + [2.0] * (k + 3)) == 2 + k
-    assert blind._kept([3.0, 1.0, 2.0, 0.5] + [2.0] * (k + 3)) == (4 + k if k > 1 else 3)
 
 
 @pytest.mark.parametrize("start", range(6))

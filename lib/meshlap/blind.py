@@ -44,7 +44,7 @@ from meshlap.validation import check_choice, check_extent, check_integer, valida
 from meshlap.vertex_update import fit_vertices
 
 __all__ = ["METHODS", "BLIND_RULES", "SURE_METHODS", "SURE_KAPPA", "SURE_GRIDS", "SURE_PROBES",
-           "SURE_EPS", "SURE_CENTRAL", "SURE_PATIENCE", "CALIBRATION",
+           "SURE_EPS", "SURE_CENTRAL", "CALIBRATION",
            "FIXED", "noise_estimate", "noise_scale", "features", "implicit_step", "sure_curve",
            "sure_pick", "blind_keys", "blind_parameters"]
 
@@ -133,15 +133,6 @@ SURE_EPS = {"implicit": 0.01, "sun2007": 0.3, "bilateral": 0.3, "guided": 0.3}
 #: probe; :func:`meshlap.sure.mc_divergence`): at a step this large the one-sided difference
 #: of a filter has an error of order ``ε``, the central one of order ``ε²``.
 SURE_CENTRAL = ("sun2007", "bilateral", "guided")
-
-#: How the filters' pick walks their grid (:func:`sure_curve`, :func:`sure_pick`): the outer
-#: values from the last (the strongest: the widest σ_s, the lowest threshold) downhill to the
-#: best line's both neighbours, and along each line the normal iterations until the risk has
-#: been above the line's least so far at ``SURE_PATIENCE`` counts in a row. On the
-#: calibration copies the picks sit at the strongest value more often than at any other, and
-#: this walk picks what the whole grid does at about half the filter iterations (see
-#: ``bench/README.md``).
-SURE_PATIENCE = 2
 
 #: ln 2: the median of a χ² variable with two degrees of freedom is 2 ln 2.
 _LN2 = math.log(2.0)
@@ -250,12 +241,11 @@ def _filter_runs(method, V, F, nb, value):
 
 
 def _walk(count, line_risk):
-    """The outer values a pick visits: from the last of ``count`` values (the strongest), each
-    step looks at both neighbours of the best line so far and moves there until the best has
-    both looked at (or sits at an end); ``line_risk(i)`` is line ``i``'s least risk. Returns
-    ``{i: risk}``."""
+    """The outer values a pick visits: from the middle of ``count`` values, each step looks at
+    both neighbours of the best line so far and moves there until the best has both looked at
+    (or sits at an end); ``line_risk(i)`` is line ``i``'s least risk. Returns ``{i: risk}``."""
     seen = {}
-    i = count - 1
+    i = count // 2
     while True:
         for j in (i - 1, i, i + 1):
             if 0 <= j < count and j not in seen:
@@ -264,20 +254,6 @@ def _walk(count, line_risk):
         if best == i:
             return seen
         i = best
-
-
-def _kept(risks):
-    """How many of a line's counts the pick uses: up to where the risk ``risks`` (in the
-    counts' order) has been above the least so far at :data:`SURE_PATIENCE` counts in a row."""
-    best, worse = math.inf, 0
-    for k, r in enumerate(risks, 1):
-        if r < best:
-            best, worse = r, 0
-        else:
-            worse += 1
-            if worse >= SURE_PATIENCE:
-                return k
-    return len(risks)
 
 
 def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0, kappa=None):
@@ -292,10 +268,9 @@ def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0, kappa=Non
     estimated risk at any noise level ``σ`` (:func:`sure_pick`).
 
     The filters' settings are lines, one a value of the outer parameter (every normal-iteration
-    count of one run). With ``kappa`` given, only what :func:`sure_pick` at that ``κ`` looks
-    at is run: the lines from the last (strongest) value downhill to the best line's both
-    neighbours, each up to where its risk has risen at :data:`SURE_PATIENCE` counts in a row;
-    without, every count of every line.
+    count of one run). With ``kappa`` given, only the lines that :func:`sure_pick` at that
+    ``κ`` looks at are run: from the middle value, downhill to the best line's both neighbours
+    (about two thirds of them); without, all of them.
 
     Parameters
     ----------
@@ -337,18 +312,13 @@ def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0, kappa=Non
     if central:
         copies += [V - eps * B[:, [k]] * N for k in range(probes)]
 
-    def measure(runs, stop=False):
-        out, best, worse = [], math.inf, 0
+    def measure(runs):
+        out = []
         for (point, P), *moved in zip(*runs, strict=True):  # the copies step together
             plus = [Q for _, Q in moved[:probes]]
             div = (sure.mc_divergence([Q for _, Q in moved[probes:]], plus, N, B, 2 * eps)
                    if central else sure.mc_divergence(P, plus, N, B, eps))
             out.append((point, sure.normal_residual(V, P, N), div))
-            if stop:  # the pick uses no count past this line's stop (as :func:`_kept`)
-                r = float(sure.risk(out[-1][1], div, kappa * sigma, used))
-                best, worse = (r, 0) if r < best else (best, worse + 1)
-                if worse >= SURE_PATIENCE:
-                    break
         return out
 
     if method == "implicit":
@@ -362,8 +332,7 @@ def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0, kappa=Non
 
         def line(i):
             if i not in lines:
-                lines[i] = measure([_filter_runs(method, Y, F, nb, values[i]) for Y in copies],
-                                   stop=kappa is not None)
+                lines[i] = measure([_filter_runs(method, Y, F, nb, values[i]) for Y in copies])
             return lines[i]
 
         if kappa is None:
@@ -383,9 +352,8 @@ def sure_curve(V, F, method, *, operator="cotan", probes=None, seed=0, kappa=Non
 def sure_pick(curve, kappa):
     """The setting of least ``sure.risk`` at the noise level ``κ σ̂`` on a :func:`sure_curve`.
 
-    The filters' pick is the least risk of what the walk of :func:`sure_curve` visits at this
-    ``κ``: its lines, each up to its stop (:func:`_kept`; the same pick whether the curve ran
-    every count of every line or only those). On implicit
+    The filters' pick is the least risk of the lines the walk of :func:`sure_curve` visits at
+    this ``κ`` (the same pick whether the curve ran every line or only those). On implicit
     smoothing's one-parameter grid the pick is refined between the grid's values: the vertex of
     the parabola through the least risk and its two neighbours, in the logarithm of ``λ`` (kept
     within half a grid step); at an end of the grid, that end.
@@ -404,18 +372,14 @@ def sure_pick(curve, kappa):
     line = np.asarray(curve["line"])
     if curve["lines"] > 1:
         have = set(line.tolist())
-        keep = np.zeros(len(R), dtype=bool)
 
         def line_risk(i):
             if i not in have:
                 raise ValueError(f"curve: no line {i}; it ran for another kappa")
-            rows = np.flatnonzero(line == i)  # in the order of the counts
-            rows = rows[:_kept(R[rows].tolist())]
-            keep[rows] = True
-            return float(R[rows].min())
+            return float(R[line == i].min())
 
-        _walk(curve["lines"], line_risk)
-        R = np.where(keep, R, np.inf)
+        seen = _walk(curve["lines"], line_risk)
+        R = np.where(np.isin(line, list(seen)), R, np.inf)
     i = int(np.argmin(R))
     point = dict(curve["points"][i])
     if len(point) == 1 and 0 < i < len(R) - 1:
