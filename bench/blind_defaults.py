@@ -6,6 +6,7 @@ the rule was never fitted on (a script, not a test).
                                              [--out bench/results/blind.json]
     .venv/bin/python bench/blind_defaults.py --report bench/results/blind.json
     .venv/bin/python bench/blind_defaults.py --reuse bench/results/blind_old.json ...
+    .venv/bin/python bench/blind_defaults.py --combine A.json B.json --out blind.json
 
 For every mesh, noise level ``σ = s·l̄`` (``l̄`` the clean mesh's mean edge length) along the
 normals and isotropic (seed 0), and every method the command line offers
@@ -33,7 +34,8 @@ only the blind rule there (every row says ``reused_oracle``): to finish an inter
 to measure a changed blind rule without searching again. The oracle does not depend on the
 blind rule's picks, but it does on the methods' code (``denoise``, ``tuning``, and of
 ``blind`` the filters' fixed vertex update and ``implicit_step``): reuse only a run of the
-same code there.
+same code there. ``--combine`` writes one file from the rows of several runs of one blind
+rule (a later file's copy replacing an earlier one's, their blind results checked equal).
 """
 
 from __future__ import annotations
@@ -160,6 +162,40 @@ def print_summary(table):
               f"{t.get('blind_seconds', nan):11.1f}")
 
 
+def combine(files, out):
+    """Write ``out`` from the rows of earlier runs' files (a later file's copy — same mesh,
+    level and direction — replacing an earlier one's; where both have a method's blind result
+    it must be the same, else it is a run of another blind rule: refused) and print its
+    table."""
+    rows, sources = {}, []
+    for f in files:
+        saved = json.loads(Path(f).read_text())
+        for row in saved["rows"]:
+            key = (row["mesh"], row["level"], row["direction"])
+            for m, v in row["methods"].items():
+                old = rows.get(key, {"methods": {}})["methods"].get(m)
+                if old is not None and (old["blind_params"], old["blind"]) != (
+                        v["blind_params"], v["blind"]):
+                    raise SystemExit(f"{f}: {key} {m}: another blind result than an earlier "
+                                     "file's; not one blind rule")
+                if "search_seconds" not in v:  # a run before search and blind were apart
+                    v["search_seconds"] = v.pop("seconds") - v["blind_seconds"]
+                    v.setdefault("reused_oracle", False)
+            rows[key] = row
+        sources.append({"file": str(f), "copies": len(saved["rows"])})
+    meshes = list(dict.fromkeys(r["mesh"] for r in rows.values()))
+    order = {m: i for i, m in enumerate(MESHES)}
+    table = sorted(rows.values(), key=lambda r: (order.get(r["mesh"], len(order)), r["mesh"],
+                                                 r["level"], DIRECTIONS.index(r["direction"])))
+    methods = [m for m in DENOISE_METHODS if any(m in r["methods"] for r in table)]
+    write_text(Path(out), json.dumps({
+        "meshes": sorted(meshes, key=lambda m: order.get(m, len(order))),
+        "levels": sorted({r["level"] for r in table}), "directions": DIRECTIONS,
+        "ratio": RATIO, "combined_from": sources, "summary": summary(table, methods),
+        "rows": table}, indent=1))
+    print_summary(summary(table, methods))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--meshes", nargs="+", default=MESHES)
@@ -169,6 +205,9 @@ def main(argv=None):
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default=str(ROOT / "bench" / "results" / "blind.json"))
     ap.add_argument("--report", metavar="FILE.json", help="print the table of an earlier run")
+    ap.add_argument("--combine", nargs="+", metavar="FILE.json",
+                    help="write --out from earlier runs' rows (a later file's copy replaces an "
+                         "earlier one's) and print its table")
     ap.add_argument("--reuse", metavar="FILE.json",
                     help="take each copy's oracle search from an earlier run where it has one "
                          "(same mesh, level, direction, method; the blind rule is always rerun)")
@@ -177,6 +216,9 @@ def main(argv=None):
         saved = json.loads(Path(args.report).read_text())
         print_summary(summary(saved["rows"], [m for m in DENOISE_METHODS
                                               if m in saved["summary"]]))
+        return
+    if args.combine:
+        combine(args.combine, args.out)
         return
     names = _available(args.meshes)
     earlier = {}
