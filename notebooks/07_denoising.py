@@ -606,7 +606,7 @@ iso_met = [labels[k] for k in methods if targets[k]["iso_met"]]
 iso_missed = [labels[k] for k in methods if not targets[k]["iso_met"]]
 # the CPU time of one run of each method at its surface oracle (the best of three), at the
 # render grids' σ on the first held-out seed, on the first mesh (the one the report quotes)
-timing = {}
+timing, blind_timing = {}, {}
 if grid_level in levels:
     for n in list(data)[:1]:
         d = "normal" if sharp[n].any() else "isotropic"
@@ -614,7 +614,13 @@ if grid_level in levels:
         timing[short[n]] = {k: tuning.timed(k, Vn, data[n].F, tuning.parameters(
             k, oracle[(n, grid_level, d, k)]["best"]["surface_rms"], truth[n].lbar))
             for k in methods}
-gaps, targets, timing
+        # and the blind rule's reading of its parameters off the same copy (one run each)
+        blind_timing[short[n]] = {}
+        for k in methods:
+            start = time.process_time()
+            blind.blind_parameters(Vn, data[n].F, k)
+            blind_timing[short[n]][k] = time.process_time() - start
+gaps, targets, timing, blind_timing
 
 # %% [markdown]
 # ## What the text says, computed, and the claims it rests on
@@ -808,7 +814,7 @@ hits = sum(b["count"] for b in headline["bounds"])
 headline["bound_hits"] = hits
 headline["bound_double"] = hits - search["bound"]
 at_value = {}
-for (n, _s, _d, k), o in oracle.items():
+for (_n, _s, _d, k), o in oracle.items():
     for t in ("surface_rms", "normal"):
         if o["status"][t] == "bound" or k == "spectral":
             continue
@@ -953,5 +959,11 @@ if timing:
         [timing[m][k] for m in timing]))))) for k in methods}
     timings["spread"] = {k: {"min": min(timing[m][k] for m in timing),
                              "max": max(timing[m][k] for m in timing)} for k in methods}
+    timings["blind"] = blind_timing
+    timings["blind_orders"] = {k: int(round(math.log10(float(np.median(
+        [blind_timing[m][k] for m in blind_timing]))))) for k in methods}
+# the CPU of each stage of the sweep's cells (the blind rule's on every held-out copy included)
+timings["stages"] = {"search": tuned.seconds, "held_out": evaluated.seconds,
+                     "blind": blinded.seconds}
 results.write_json(f"{out_dir}/timings.json", {"timings": timings,
                                                "display": results.display(timings)})

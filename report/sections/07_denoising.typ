@@ -435,11 +435,12 @@ take every parameter left out from the noisy mesh alone (`blind.blind_parameters
 are read off it first: the noise level $hat(sigma)$, from the normal component of the umbrella
 residual, and the clean edge length $hat(l)$, from the noisy edges less the noise's share.
 #if N.sure_methods.len() > 0 [For #names(N.sure_methods.map(k => L.at(k))) the mesh then
-decides: the method is run at every setting of a grid (`blind.SURE_GRIDS`: the step by factors
-of 2, refined between them by a parabola, for implicit smoothing; the range width or the
-threshold by the normal iterations for the filters), and the setting of least estimated risk is
-taken. The risk is Stein's unbiased estimate @stein1981 of the vertices' squared distance to the
-truth along the normals, $sum_i ((y_i - f(y)_i) dot n_i)^2 - n hat(sigma)^2 + 2 hat(sigma)^2
+decides: the method is run at the settings of a grid (`blind.SURE_GRIDS`: for implicit
+smoothing the step by factors of 2, every one, the pick refined between them by a parabola; for
+the filters the range width or the threshold by the normal iterations, every count of a
+value in one run, the values walked from the middle one downhill to the best one's two
+neighbours), and the setting of least estimated risk is taken. The risk is Stein's unbiased
+estimate @stein1981 of the vertices' squared distance to the truth along the normals, $sum_i ((y_i - f(y)_i) dot n_i)^2 - n hat(sigma)^2 + 2 hat(sigma)^2
 "div"$ ($y$ the noisy vertices, $f(y)$ the result, $n_i$ the noisy normals averaged over two
 rings), its divergence from runs on copies moved along the normals by a small step of random
 signs (Monte-Carlo SURE @ramani2008; the filters' by the difference of two copies moved either
@@ -545,10 +546,18 @@ surface oracle, at #lv(D.grid_level) on the first held-out seed (the best CPU ti
 #names(byorder.map(e => [$10^(#e)$ s for #names(methods.filter(k => O7.at(k) == e).map(k => L.at(k)))]))
 — guided filtering's patch consistency (the largest normal difference in every patch, every
 iteration) makes it the dearest filter, and the cut-off pays for a dense eigensolve of each
-noisy copy. The study's cells (#S.evaluations evaluations in the searches, then every oracle
+noisy copy.
+#let B7 = T7r.at("blind_orders", default: (:))
+#if B7.len() > 0 [
+  #let bo = B7.keys().map(k => B7.at(k)).dedup().sorted()
+  Reading the blind parameters off the same copy (`blind.blind_parameters`, one run) takes about
+  #names(bo.map(e => [$10^(#e)$ s for #names(methods.filter(k => B7.at(k) == e).map(k => L.at(k)))]))#if N.sure_methods.len() > 0 [: SURE's picks run the method at the settings of its grid on the copy and on its probes].
+]
+The study's cells (#S.evaluations evaluations in the searches, then every oracle
 and the blind rule on every held-out copy, and the original's experiment) take of the order of
 #let e(x) = int(calc.round(calc.log(float(x))))
-$10^(#e(T7r.cells))$ s of CPU when each is computed, one after the other; the build that made
+$10^(#e(T7r.cells))$ s of CPU when each is computed, one after the other#if T7r.at("stages", default: none) != none [ (the blind rule's
+#int(calc.round(100 * T7r.stages.blind / T7r.cells)) % of it)]; the build that made
 this PDF computed #T7.computed cells and read #T7.cached from the sweep's cache (stored by an
 earlier build of the same code), on the project's 2-core machine, shared with other jobs.
 
