@@ -557,7 +557,7 @@ The study's cells (#S.evaluations evaluations in the searches, then every oracle
 and the blind rule on every held-out copy, and the original's experiment) take of the order of
 #let e(x) = int(calc.round(calc.log(float(x))))
 $10^(#e(T7r.cells))$ s of CPU when each is computed, one after the other#if T7r.at("stages", default: none) != none [ (the blind rule's
-#int(calc.round(100 * T7r.stages.blind / T7r.cells)) % of it)]; the build that made
+#int(calc.round(100 * T7r.stages.blind / T7r.cells)) % of it)]\; the build that made
 this PDF computed #T7.computed cells and read #T7.cached from the sweep's cache (stored by an
 earlier build of the same code), on the project's 2-core machine, shared with other jobs.
 
