@@ -188,3 +188,44 @@ def test_main_reports_a_source_problem(tmp_path, figdir, monkeypatch, capsys):
     pdf = _pdf(tmp_path, f"{TEXT}\nAs @f shows.\n" + _figure("ok.png", "60%") + TEXT)
     assert layout.main([str(pdf), str(tmp_path / "figs")]) == 1
     assert "bad.typ:1: '#D.k;' drops its ';'" in capsys.readouterr().out
+
+
+# One sentence, with no full stop, long enough to run over two pages.
+LONG = " ".join(f"word{k}" for k in range(900))
+
+
+# top: called on page 2, so it opens page 2 mid-sentence; bottom: called on page 1, it ends
+# page 1 while the sentence goes on to page 2
+@pytest.mark.parametrize("placement, at", [("top", 600), ("bottom", 200)])
+def test_a_float_that_cuts_a_sentence(tmp_path, figdir, placement, at):
+    _plot(figdir / "ok.png")
+    half = LONG.split(" ")
+    call = (f'#figure(placement: {placement}, image("figs/01_demo/ok.png", width: 60%), '
+            'caption: [A figure.]) <f>')
+    body = " ".join(half[:at]) + " (as @f shows) " + call + " " + " ".join(half[at:]) + ".\n"
+    pdf = _pdf(tmp_path, body)
+    problems = layout.check_pdf(pdf, figures_dir=tmp_path / "figs", sentence_cuts=True)
+    cuts = [p for p in problems if "cuts a sentence" in p]
+    assert len(cuts) == 1 and "Figure 1" in cuts[0], problems
+    assert layout.check_pdf(pdf, figures_dir=tmp_path / "figs") == []  # not yet a rule
+
+
+def test_a_float_between_paragraphs_cuts_nothing(tmp_path, figdir):
+    _plot(figdir / "ok.png")
+    call = ('#figure(placement: none, image("figs/01_demo/ok.png", width: 60%), '
+            'caption: [A figure.]) <f>')
+    body = f"{TEXT}\nAs @f shows, {LONG}.\n\n{call}\n\n{LONG}.\n"
+    items = layout.reading_order(__import__("pypdf").PdfReader(str(_pdf(tmp_path, body))), [])
+    assert [kind for _, kind, _ in items].count("float") == 1
+    assert layout.cut_sentences(items) == []
+
+
+def test_cut_sentences_reads_the_line_before_the_float():
+    items = [(0, "body", "the sentence runs on"), (0, "float", "Figure 2"),
+             (1, "body", "and ends here."), (1, "float", "Table 1"), (1, "body", "Next."),
+             (1, "body", "an equation ends the sentence, (9)"), (1, "float", "Figure 3"),
+             (1, "body", "with x the unknown."), (2, "heading", "2 Method"),
+             (2, "float", "Figure 4"), (2, "body", "Text.")]
+    found = layout.cut_sentences(items)
+    assert [(page, name) for page, name, _ in found] == [(1, "Figure 2"), (2, "Figure 3")]
+    assert found[0][2].endswith("the sentence runs on")

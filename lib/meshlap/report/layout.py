@@ -11,7 +11,12 @@
   that first citation;
 - no page but the last leaves more than a fifth of its text block empty at the bottom;
 - no sentence built from numbers repeats a value ("between 38 and 38", "from 0.1 to 0.1",
-  "0.146 and 0.146").
+  "0.146 and 0.146");
+- with ``sentence_cuts=True``, no float cuts a sentence (:func:`cut_sentences`): the body text
+  just before a figure or table, in reading order (above it on its page, or at the end of the
+  page before when the float opens its page), ends a sentence, so the reader never meets a
+  float mid-sentence. Not yet a rule of the report's build (the command line prints these as
+  notes without failing) until every section places its floats so.
 
 and, in the Typst sources (:func:`swallowed_semicolons`), that no embedded expression is followed
 by a bare semicolon: Typst ends the expression there and drops the ``;`` from the text
@@ -30,8 +35,9 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Placed", "check_pdf", "check_sources", "duplicate_phrases", "placed_images",
-           "swallowed_semicolons", "MIN_FONT_PT"]
+__all__ = ["Placed", "check_pdf", "check_sources", "cut_sentences", "duplicate_phrases",
+           "placed_images", "reading_order", "sentence_cut_lines", "swallowed_semicolons",
+           "MIN_FONT_PT"]
 
 MIN_FONT_PT = 7.0
 MAX_EMPTY = 0.2  # the share of a page's text block that may stay empty at its bottom
@@ -120,6 +126,121 @@ def _lowest_content(page, images, k, *, above):
     ys = [y for y in ys if y > above]
     ys += [im.bottom_pt for im in images if im.page == k]
     return min(ys) if ys else None
+
+
+_CAPTION = re.compile(r"^(Figure|Table)\s(\d+):")
+_SENTENCE_END = re.compile(r"[.:!?][)\]\"\u201d\u2019]*$")
+_EQ_NUMBER = re.compile(r"\s*\(\d+\)$")
+
+
+def _page_lines(page, *, above, body_pt):
+    """The text lines of a page above ``above`` (points from the bottom), top to bottom:
+    ``(y, text, largest font size)``, fragments within 1.5 pt of height joined left to right."""
+    frags = []
+
+    def visit(text, cm, tm, _font, size):
+        if text.strip():
+            y = tm[5] * cm[3] + tm[4] * cm[1] + cm[5]
+            x = tm[4] * cm[0] + tm[5] * cm[2] + cm[4]
+            frags.append((y, x, abs(size * (tm[3] or 1) * (cm[3] or 1)), text))
+
+    page.extract_text(visitor_text=visit)
+    lines = []
+    for y, x, size, text in sorted((f for f in frags if f[0] > above), key=lambda f: -f[0]):
+        # a sub- or superscript sits a little off its line: join it to a body-size line near it
+        if lines and abs(lines[-1][0] - y) <= (1.5 if size >= body_pt - 0.1 else 4.0):
+            lines[-1][1].append((x, text))
+            lines[-1][2] = max(lines[-1][2], size)
+        else:
+            lines.append([y, [(x, text)], size])
+    return [(y, "".join(t for _, t in sorted(parts)).strip(), size) for y, parts, size in lines]
+
+
+def _body_size(reader, above):
+    """The font size most of the document's characters are set in (its body text)."""
+    counts = {}
+
+    def visit(text, cm, tm, _font, size):
+        y = tm[5] * cm[3] + tm[4] * cm[1] + cm[5]
+        if text.strip() and y > above:
+            key = round(abs(size * (tm[3] or 1) * (cm[3] or 1)), 1)
+            counts[key] = counts.get(key, 0) + len(text.strip())
+
+    for page in reader.pages:
+        page.extract_text(visitor_text=visit)
+    return max(counts, key=counts.get) if counts else 10.0
+
+
+def reading_order(reader, images, *, margins_cm=(2.2, 2.4)):
+    """The document as a reader meets it: ``(page, kind, text)`` items, top to bottom, page by
+    page, where ``kind`` is "body" (a line of text at the body size, the size most characters
+    have), "heading" (larger) or "float" (a figure or table: its image and caption, or its
+    small-type rows and caption, as one item whose text names it, "Figure 3"). Pages up to a
+    "Contents" page (the cover) and from the bibliography on are left out."""
+    bottom = 0.8 * margins_cm[1] * CM  # a caption's last line may sit on the margin itself
+    body_pt = _body_size(reader, bottom)
+    items, started = [], not any("Contents" in (p.extract_text() or "") for p in reader.pages[:1])
+    for k, page in enumerate(reader.pages):
+        lines = _page_lines(page, above=bottom, body_pt=body_pt)
+        texts = [t for _, t, _ in lines]
+        if any(re.fullmatch(r"(Bibliography|References)", t) for t in texts):
+            break
+        if not started:
+            started = not any(t == "Contents" for t in texts)
+            if not started:
+                continue
+        # images and small-type lines, grouped into vertical runs; a run holding a caption is
+        # a float, any other small line (a line of code, say) stays text
+        marks = [(y, "small" if size < body_pt - 0.1 or _CAPTION.match(t) else "heading"
+                  if size > body_pt + 0.6 else "body", t) for y, t, size in lines]
+        marks += [(im.bottom_pt + im.height_pt, "image", "") for im in images if im.page == k]
+        marks.sort(key=lambda m: -m[0])
+        run = []
+        for _, kind, text in marks + [(None, "end", "")]:
+            if kind in ("small", "image"):
+                run.append((kind, text))
+                continue
+            captions = [_CAPTION.match(t) for what, t in run if what == "small"]
+            names = [f"{c.group(1)} {c.group(2)}" for c in captions if c]
+            if names or any(what == "image" for what, _ in run):
+                items.append((k, "float", ", ".join(names) or "an image"))
+            else:
+                items.extend((k, "body", t) for _, t in run)
+            run = []
+            if kind != "end":
+                items.append((k, kind, text))
+    return items
+
+
+def cut_sentences(items):
+    """``(page, float, words)`` for every float that a sentence runs through: the body line
+    just before it (in reading order, so on the page before when the float opens its page)
+    does not end a sentence, and the text after it continues that sentence.
+
+    A line ends a sentence when its last character is ``.``, ``:``, ``!`` or ``?`` (a closing
+    bracket or quote may follow; a display equation's number "(9)" is ignored); a heading ends
+    one too. ``items`` come from :func:`reading_order`.
+
+    Examples
+    --------
+    >>> cut_sentences([(0, "body", "the last column gives the"), (0, "float", "Figure 4"),
+    ...                (1, "body", "Pearson correlation.")])
+    [(1, 'Figure 4', '…the last column gives the')]
+    >>> cut_sentences([(0, "body", "ends here."), (1, "float", "Table 3"), (1, "body", "Next")])
+    []
+    """
+    found = []
+    for n, (page, kind, text) in enumerate(items):
+        if kind != "float":
+            continue
+        before = next((it for it in reversed(items[:n]) if it[1] != "float"), None)
+        after = next((it for it in items[n + 1:] if it[1] != "float"), None)
+        if before is None or after is None or before[1] == "heading" or after[1] == "heading":
+            continue
+        words = _EQ_NUMBER.sub("", before[2])
+        if not _SENTENCE_END.search(words):
+            found.append((page + 1, text, "\u2026" + " ".join(words.split()[-6:])))
+    return found
 
 
 def duplicate_phrases(text):
@@ -217,7 +338,8 @@ def _report_sources():
     return sorted(root.glob("*.typ")) + sorted(root.glob("sections/*.typ"))
 
 
-def check_pdf(pdf, *, figures_dir=None, margins_cm=(2.2, 2.4), min_font_pt=MIN_FONT_PT):
+def check_pdf(pdf, *, figures_dir=None, margins_cm=(2.2, 2.4), min_font_pt=MIN_FONT_PT,
+              sentence_cuts=False):
     """The layout problems of a built report, one readable line each (empty when all is well).
 
     Parameters
@@ -228,6 +350,8 @@ def check_pdf(pdf, *, figures_dir=None, margins_cm=(2.2, 2.4), min_font_pt=MIN_F
         font sizes are not checked.
     margins_cm : (x, y)
         The page margins of report.typ, in centimetres: the text block is the page less them.
+    sentence_cuts : bool
+        Also report every float that cuts a sentence (:func:`cut_sentences`).
     """
     from pypdf import PdfReader
 
@@ -285,9 +409,20 @@ def check_pdf(pdf, *, figures_dir=None, margins_cm=(2.2, 2.4), min_font_pt=MIN_F
         if empty > MAX_EMPTY:
             problems.append(f"page {k + 1} is {100 * empty:.0f} % blank at the bottom")
 
+    if sentence_cuts:
+        problems += sentence_cut_lines(reader, images, margins_cm=margins_cm)
+
     for phrase in duplicate_phrases("\n".join(texts)):
         problems.append(f"the text says {phrase!r}: say an equal value once")
     return problems
+
+
+def sentence_cut_lines(reader, images=None, *, margins_cm=(2.2, 2.4)):
+    """One readable line per float that cuts a sentence (see :func:`cut_sentences`)."""
+    images = placed_images(reader) if images is None else images
+    return [f"page {page}: {name} cuts a sentence ('{words}' goes on after it): place it at "
+            "a paragraph's end" for page, name, words
+            in cut_sentences(reading_order(reader, images, margins_cm=margins_cm))]
 
 
 def main(argv=None):
@@ -299,6 +434,10 @@ def main(argv=None):
     problems += check_sources(_report_sources())
     for p in problems:
         print(p)
+    from pypdf import PdfReader
+
+    for line in sentence_cut_lines(PdfReader(str(args[0]))):  # notes, not yet a rule
+        print(f"note: {line}")
     return 1 if problems else 0
 
 
