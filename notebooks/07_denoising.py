@@ -58,6 +58,7 @@ from meshlap.report import experiments
 params = experiments.parameters(globals())
 
 # %%
+import inspect
 import math
 import time
 
@@ -125,6 +126,8 @@ def tune_cell(*, mesh, level, direction, method):
 search_cost = {"guided": 146, "bilateral": 67, "taubin": 60, "sun2007": 48, "spectral": 21,
                "implicit": 17, "explicit": 17, "heat": 8}
 seed_cost = {"guided": 16, "spectral": 15}
+# and of the blind rule on a held-out seed (its SURE picks run the method on a grid)
+blind_cost = {"guided": 200, "bilateral": 75, "sun2007": 75, "implicit": 30, "spectral": 15}
 
 
 def cost(setting):
@@ -132,11 +135,16 @@ def cost(setting):
     return (seed_cost.get(k, 5) if "seed" in setting else search_cost[k]) * (1 + setting["level"])
 
 
+def cost_blind(setting):
+    return blind_cost.get(setting["method"], 5) * (1 + setting["level"])
+
+
 hashes = {name: m.record["sha256"] for name, m in data.items()}
-# the oracle's cells use of the blind rule only its fixed vertex update: editing the rule's
-# constants (blind.py) recomputes the blind cells alone
+# the oracle's cells use of the blind rule only its fixed vertex update and its implicit step:
+# editing the rule (blind.py) recomputes the blind cells alone
 version = "|".join([sweep.code_version(tune_cell, exclude=["blind.py"]), repr(blind.FIXED),
-                    repr(sharp_angle), repr(seeds[0]), repr(shape_params)])
+                    inspect.getsource(blind.implicit_step), repr(sharp_angle), repr(seeds[0]),
+                    repr(shape_params)])
 t0 = time.perf_counter()
 settings = [{"mesh": n, "level": s, "direction": d, "method": k}
             for n in data for d in directions for s in levels for k in methods]
@@ -173,7 +181,7 @@ evaluated = sweep.run(held_out_cell, settings2, cache=sweep_dir, meshes=hashes,
 settings3 = [{**c, "seed": s} for c in settings for s in held_out]
 blinded = sweep.run(blind_cell, settings3, cache=sweep_dir, meshes=hashes,
                     version=version + sweep.code_version(blind_cell), workers=workers,
-                    desc="blind rule, held-out seeds", cost=cost)
+                    desc="blind rule, held-out seeds", cost=cost_blind)
 cells = {(c["mesh"], c["level"], c["direction"], c["method"], c["seed"]): {**r, "blind": b}
          for c, r, b in zip(settings2, evaluated, blinded, strict=True)}
 sweep_seconds = time.perf_counter() - t0
@@ -599,7 +607,7 @@ iso_met = [labels[k] for k in methods if targets[k]["iso_met"]]
 iso_missed = [labels[k] for k in methods if not targets[k]["iso_met"]]
 # the CPU time of one run of each method at its surface oracle (the best of three), at the
 # render grids' σ on the first held-out seed, on the first mesh (the one the report quotes)
-timing = {}
+timing, blind_timing = {}, {}
 if grid_level in levels:
     for n in list(data)[:1]:
         d = "normal" if sharp[n].any() else "isotropic"
@@ -607,7 +615,13 @@ if grid_level in levels:
         timing[short[n]] = {k: tuning.timed(k, Vn, data[n].F, tuning.parameters(
             k, oracle[(n, grid_level, d, k)]["best"]["surface_rms"], truth[n].lbar))
             for k in methods}
-gaps, targets, timing
+        # and the blind rule's reading of its parameters off the same copy (one run each)
+        blind_timing[short[n]] = {}
+        for k in methods:
+            start = time.process_time()
+            blind.blind_parameters(Vn, data[n].F, k)
+            blind_timing[short[n]][k] = time.process_time() - start
+gaps, targets, timing, blind_timing
 
 # %% [markdown]
 # ## What the text says, computed, and the claims it rests on
@@ -945,6 +959,9 @@ results.save(out_dir, {
                     "hi": a.hi if np.isfinite(a.hi) else None}
                    for a in tuning.SPACES[k]] for k in methods},
     "fixed": blind.FIXED, "rules": blind.BLIND_RULES, "plateau": tuning.PLATEAU,
+    "sure_methods": [k for k in methods if k in blind.SURE_METHODS],
+    "formula_methods": [k for k in methods if k not in blind.SURE_METHODS],
+    "sure_kappa": {k: blind.SURE_KAPPA[k] for k in methods if k in blind.SURE_METHODS},
     "calibration": blind.CALIBRATION, "taubin_lambda": denoise.TAUBIN_LAMBDA,
     "plateau_percent": 100 * tuning.PLATEAU,
     "meshes": {short[n]: {"vertices": len(m.V), "faces": len(m.F), "lbar": truth[n].lbar,
@@ -964,5 +981,11 @@ if timing:
         [timing[m][k] for m in timing]))))) for k in methods}
     timings["spread"] = {k: {"min": min(timing[m][k] for m in timing),
                              "max": max(timing[m][k] for m in timing)} for k in methods}
+    timings["blind"] = blind_timing
+    timings["blind_orders"] = {k: int(round(math.log10(float(np.median(
+        [blind_timing[m][k] for m in blind_timing]))))) for k in methods}
+# the CPU of each stage of the sweep's cells (the blind rule's on every held-out copy included)
+timings["stages"] = {"search": tuned.seconds, "held_out": evaluated.seconds,
+                     "blind": blinded.seconds}
 results.write_json(f"{out_dir}/timings.json", {"timings": timings,
                                                "display": results.display(timings)})
