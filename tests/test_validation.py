@@ -133,6 +133,11 @@ ARGUMENTS = {
     "direction": lambda V, F, tmp: "normal",
     "outer": lambda V, F, tmp: {},
     "params": lambda V, F, tmp: {"lam": 1e-4, "iterations": 1},
+    # denoise.blind_missing: nothing given, so the blind rule runs on the mesh
+    "given": lambda V, F, tmp: {},
+    # report.experiments.timed_eigenbasis: a cache folder and the mesh's sha256
+    "cache": lambda V, F, tmp: tmp / "eigen-cache",
+    "sha256": lambda V, F, tmp: "0" * 64,
 }
 
 

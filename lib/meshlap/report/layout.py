@@ -410,14 +410,14 @@ def check_pdf(pdf, *, figures_dir=None, margins_cm=(2.2, 2.4), min_font_pt=MIN_F
             problems.append(f"page {k + 1} is {100 * empty:.0f} % blank at the bottom")
 
     if sentence_cuts:
-        problems += sentence_cut_lines(reader, images, margins_cm=margins_cm)
+        problems += sentence_cut_lines(reader, images=images, margins_cm=margins_cm)
 
     for phrase in duplicate_phrases("\n".join(texts)):
         problems.append(f"the text says {phrase!r}: say an equal value once")
     return problems
 
 
-def sentence_cut_lines(reader, images=None, *, margins_cm=(2.2, 2.4)):
+def sentence_cut_lines(reader, *, images=None, margins_cm=(2.2, 2.4)):
     """One readable line per float that cuts a sentence (see :func:`cut_sentences`)."""
     images = placed_images(reader) if images is None else images
     return [f"page {page}: {name} cuts a sentence ('{words}' goes on after it): place it at "
