@@ -692,36 +692,28 @@ if grid_level in levels:
     headline["isotropic_over_normal"] = {
         mesh: row_of(mesh, "isotropic", grid_level)["guided"]["normal"]["mean"]
         / row_of(mesh, "normal", grid_level)["guided"]["normal"]["mean"] for mesh in creased}
-# the optima at a hard bound: which method, which axis, which end
-bounds = {}
-for (n, _s, _d, k), o in oracle.items():
-    for t in ("surface_rms", "normal"):
-        if o["status"][t] != "bound":
-            continue
-        for a in tuning.SPACES[k] if k != "spectral" else []:
-            v = o["best"][t][a.name]
-            if v in (a.lo, a.hi):
-                key = f"{labels[k]}: {units[a.name]} = {fmt(v)}"
-                bounds.setdefault(key, {"count": 0, "meshes": set()})
-                bounds[key]["count"] += 1
-                bounds[key]["meshes"].add(short[n])
-headline["bounds"] = [{"where": k, "count": v["count"], "meshes": sorted(v["meshes"])}
-                      for k, v in sorted(bounds.items(), key=lambda kv: -kv[1]["count"])]
-# the optima at the end of a parameter's domain (an optimum of the method, nothing lies past it)
-domains = {}
-for (n, _s, _d, k), o in oracle.items():
-    for t in ("surface_rms", "normal"):
-        if o["status"][t] != "domain" or k == "spectral":
-            continue
-        for a in tuning.SPACES[k]:
-            v = o["best"][t][a.name]
-            if (v == a.lo and -1 in a.domain) or (v == a.hi and 1 in a.domain):
-                key = f"{labels[k]}: {units[a.name]} = {fmt(v)}"
-                domains.setdefault(key, {"count": 0, "meshes": set()})
-                domains[key]["count"] += 1
-                domains[key]["meshes"].add(short[n])
-headline["domains"] = [{"where": k, "count": v["count"], "meshes": sorted(v["meshes"])}
-                       for k, v in sorted(domains.items(), key=lambda kv: -kv[1]["count"])]
+# the optima of one search class at the ends of their axes: which method, which axis, which end
+def optima_at_ends(status, at_end):
+    found = {}
+    for (n, _s, _d, k), o in oracle.items():
+        for t in ("surface_rms", "normal"):
+            if o["status"][t] != status or k == "spectral":
+                continue
+            for a in tuning.SPACES[k]:
+                v = o["best"][t][a.name]
+                if at_end(a, v):
+                    key = f"{labels[k]}: {units[a.name]} = {fmt(v)}"
+                    found.setdefault(key, {"count": 0, "meshes": set()})
+                    found[key]["count"] += 1
+                    found[key]["meshes"].add(short[n])
+    return [{"where": k, "count": v["count"], "meshes": sorted(v["meshes"])}
+            for k, v in sorted(found.items(), key=lambda kv: -kv[1]["count"])]
+
+
+# at a hard bound; at the end of a parameter's domain (an optimum, nothing lies past it)
+headline["bounds"] = optima_at_ends("bound", lambda a, v: v in (a.lo, a.hi))
+headline["domains"] = optima_at_ends("domain", lambda a, v: (v == a.lo and -1 in a.domain)
+                                     or (v == a.hi and 1 in a.domain))
 headline["cutoff_beats_heat"] = sum(r["spectral"]["surface"]["mean"] < r["heat"]["surface"][
     "mean"] for r in table)
 headline["implicit_worse_normals"] = sum(r["implicit"]["normal"]["mean"] > r["heat"]["normal"][
